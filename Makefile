@@ -176,4 +176,4 @@ fuzz: fuzz-build
 	      -artifact_prefix=$(FUZZ_BUILD)/findings/$$n- $(FUZZ_BUILD)/corpus/$$n fixtures/fuzz/$$n || exit 1; \
 	done
 
--include $(LIB_OBJ:.o=.d) $(CLI_OBJ:.o=.d) $(TEST_OBJ:.o=.d) $(FUZZ_LIB_OBJ:.o=.d)
+-include $(LIB_OBJ:.o=.d) $(CLI_OBJ:.o=.d) $(TEST_OBJ:.o=.d) $(FUZZ_LIB_OBJ:.o=.d) $(BENCH_BIN:=.d)
