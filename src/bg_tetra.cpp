@@ -10,11 +10,25 @@
 //
 // The candidate on the far side of the face whose sphere through the face
 // contains no other candidate (insphere_sos) is the neighbour tetrahedron.
+//
+// Cost (callgrind, see bench/README.md). The decisions are those of the
+// first builder (bg_tetra_reference.cpp, the tests' oracle, same output), but:
+//   - which side of a face a point lies on is orient3d of lifted points
+//     whose z are 0 or 1; it equals the sign of the 2D cross product
+//     (p2 - p1) x (v - r), r the face's point in v's plane (the plane of the
+//     face meets each slice plane in a line parallel to p1p2). That sign is
+//     filtered with orient2d's error bound (the same evaluation order: four
+//     rounded differences, two products, one subtraction) and falls back to
+//     orient3d's exact stage. The side of the face's own opposite vertex
+//     follows from the positive orientation of the tetrahedron (no call);
+//   - lifted coordinates and ranks are flat arrays built once;
+//   - a T12 is found by the chain of T12 over its lower edge (flat arrays,
+//     a few entries) instead of a hash map keyed by the edge pair, whose
+//     random accesses made the build grow superlinearly at 10^6 points.
 #include <algorithm>
 #include <cassert>
-#include <unordered_map>
 
-#include "cmbg/bg.hpp"
+#include "bg_internal.hpp"
 
 namespace cmbg {
 namespace {
@@ -30,6 +44,23 @@ inline std::uint32_t prev_he(std::uint32_t e) { return e % 3 == 0 ? e + 2 : e - 
 inline std::uint32_t canonical(const SliceTriangulation& t, std::uint32_t e) {
     const std::uint32_t tw = t.halfedges[e];
     return tw == kNone ? e : std::min(e, tw);
+}
+
+/// Sign of the cross product (b - a) x (d - c), exactly: orient3d of a, b
+/// lifted to z = 0 and c, d lifted to z = 1 (expand its determinant along
+/// the z column). Filter: orient2d's, valid for this evaluation order.
+inline Sign cross_sign(Point2 a, Point2 b, Point2 c, Point2 d, PredicateCounters* counters) {
+    const double left = (b.x - a.x) * (d.y - c.y);
+    const double right = (b.y - a.y) * (d.x - c.x);
+    const double det = left - right;
+    const double permanent = std::fabs(left) + std::fabs(right);
+    ++counters->orient3d_calls;
+    Sign s;
+    // Underflow: two products, each multiplied by 1 (as in orient2d).
+    if (detail::filter_sign(det, permanent, detail::kOrient2dBound, 1.0, s)) return s;
+    ++counters->orient3d_exact;
+    return detail::orient3d_exact({a.x, a.y, 0.0}, {b.x, b.y, 0.0}, {c.x, c.y, 1.0},
+                                  {d.x, d.y, 1.0});
 }
 
 /// Vertex neighbours of a triangulation in compressed rows, each with the
@@ -77,16 +108,29 @@ public:
     SlabBuilder(const SliceTriangulation& lower, const SliceTriangulation& upper)
         : lo_(lower), hi_(upper), nlo_(static_cast<std::uint32_t>(lower.points.size())),
           adj_lo_(lower), adj_hi_(upper) {
-        for (std::uint32_t r : lower.rank) rank_offset_ = std::max(rank_offset_, r + 1);
+        std::uint32_t rank_offset = 0;
+        for (std::uint32_t r : lower.rank) rank_offset = std::max(rank_offset, r + 1);
+        const std::size_t nv = lower.points.size() + upper.points.size();
+        p_.reserve(nv);
+        rank_.reserve(nv);
+        for (std::uint32_t v = 0; v < nlo_; ++v) {
+            p_.push_back({lower.points[v].x, lower.points[v].y, 0.0});
+            rank_.push_back(lower.rank[v]);
+        }
+        for (std::uint32_t v = 0; v < upper.points.size(); ++v) {
+            p_.push_back({upper.points[v].x, upper.points[v].y, 1.0});
+            rank_.push_back(rank_offset + upper.rank[v]);
+        }
     }
 
     SlabTetrahedra run() {
         out_.t1_of_lower.assign(lo_.triangles.size() / 3, kNone);
         out_.t2_of_upper.assign(hi_.triangles.size() / 3, kNone);
+        t12_head_.assign(lo_.triangles.size(), kNone);
         // A slab of n + m points has about 3.3 (n + m) tetrahedra, half of them T12.
         const std::size_t points = lo_.points.size() + hi_.points.size();
         out_.tets.reserve(points * kTetsPerPoint);
-        t12_.reserve(points * kTetsPerPoint / 2);
+        t12_next_.reserve(points * kTetsPerPoint);
         seed();
         for (std::uint32_t i = 0; i < out_.tets.size(); ++i)
             for (int f = 0; f < 4; ++f)
@@ -96,18 +140,23 @@ public:
 
 private:
     bool lower(std::uint32_t v) const { return v < nlo_; }
-    Point3 pt(std::uint32_t v) const { return lifted(lo_, hi_, v); }
-    std::uint32_t rank(std::uint32_t v) const {
-        return lower(v) ? lo_.rank[v] : rank_offset_ + hi_.rank[v - nlo_];
-    }
+    Point2 xy(std::uint32_t v) const { return {p_[v].x, p_[v].y}; }
     Sign orient(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d) {
-        return orient3d(pt(a), pt(b), pt(c), pt(d), &out_.counters);
+        return orient3d(p_[a], p_[b], p_[c], p_[d], &out_.counters);
     }
     /// Is e inside the sphere through a, b, c, d (positively oriented)?
     bool inside(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d,
                 std::uint32_t e) {
-        return insphere_sos(pt(a), pt(b), pt(c), pt(d), pt(e), rank(a), rank(b), rank(c),
-                            rank(d), rank(e), &out_.counters) == Sign::Positive;
+        return insphere_sos(p_[a], p_[b], p_[c], p_[d], p_[e], rank_[a], rank_[b], rank_[c],
+                            rank_[d], rank_[e], &out_.counters) == Sign::Positive;
+    }
+
+    /// Appends a tetrahedron (and its empty T12 chain link).
+    std::uint32_t add(const SlabTet& t) {
+        const auto j = static_cast<std::uint32_t>(out_.tets.size());
+        out_.tets.push_back(t);
+        t12_next_.push_back(kNone);
+        return j;
     }
 
     /// The first tetrahedron: lower triangle 0 and the upper point nearest
@@ -135,13 +184,15 @@ private:
         t.lower = 0;
         assert(orient(b, a, c, q) == Sign::Positive);
         out_.t1_of_lower[0] = 0;
-        out_.tets.push_back(t);
+        add(t);
     }
 
-    struct Candidate {
-        std::uint32_t vertex;
-        std::uint32_t ref;  ///< triangle (same-plane apex) or halfedge (other plane)
-    };
+    /// The T12 over canonical lower edge el and canonical upper edge eu, or kNone.
+    std::uint32_t find_t12(std::uint32_t el, std::uint32_t eu) const {
+        for (std::uint32_t j = t12_head_[el]; j != kNone; j = t12_next_[j])
+            if (out_.tets[j].upper == eu) return j;
+        return kNone;
+    }
 
     /// Finds (or creates) the tetrahedron across face f of tetrahedron i.
     void wrap(std::uint32_t i, int f) {
@@ -169,64 +220,85 @@ private:
         const std::uint32_t same_off = two_lower ? 0 : nlo_, other_off = two_lower ? nlo_ : 0;
         const std::uint32_t he = plane_edge(t, pair[0] - same_off, pair[1] - same_off, two_lower);
 
-        // Candidates: apexes of the triangles at the edge, neighbours of single.
-        Candidate cands[2];
-        int nc = 0;
-        for (std::uint32_t e : {he, same.halfedges[he]}) {
-            if (e == kNone) continue;
-            cands[nc++] = {same_off + same.triangles[prev_he(e)], e / 3};
-        }
-        const Sign side_x = orient(face[0], face[1], face[2], t.v[f]);
-        assert(side_x != Sign::Zero);
-        // Orient the face so that the far side is positive.
+        // Orient the face so that the far side is positive. The face opposite
+        // v[f] in index order is positively oriented with v[f] (orient3d > 0)
+        // exactly when f is odd (kOutwardFace lists it as an even permutation
+        // of that order for odd f, an odd one for even f).
         std::uint32_t g0 = face[0], g1 = face[1];
-        if (side_x == Sign::Positive) std::swap(g0, g1);
         const std::uint32_t g2 = face[2];
+        if (f % 2 == 1) std::swap(g0, g1);
+        assert(orient(face[0], face[1], face[2], t.v[f]) ==
+               (f % 2 == 1 ? Sign::Positive : Sign::Negative));
+
+        // Sides within the slice planes: the face's plane meets the plane of
+        // its edge in the line of he (tail -> head) and the other plane in
+        // the parallel line through single; one side of both lines is far.
+        const std::uint32_t tail = same_off + same.triangles[he];
+        const std::uint32_t head = same_off + same.triangles[next_he(he)];
+        const Point2 pt = xy(tail), ph = xy(head), ps = xy(single);
+        const std::uint32_t x = t.v[f];
+        // near: +1 when the tetrahedron's own vertex x is left of the line.
+        int near = 1;  // T1 / T2: x is the apex of he's own triangle, left of he
+        if (t.kind == TetKind::T12) near = to_int(cross_sign(pt, ph, ps, xy(x), &out_.counters));
+        assert(near != 0);
+
         std::uint32_t best = kNone, best_ref = kNone;
         bool best_same = false;
         auto consider = [&](std::uint32_t v, std::uint32_t ref, bool same_plane) {
-            if (v == t.v[f]) return;
-            if (orient(g0, g1, g2, v) != Sign::Positive) return;
             if (best == kNone || inside(g0, g1, g2, best, v)) {
                 best = v;
                 best_ref = ref;
                 best_same = same_plane;
             }
         };
-        for (int k = 0; k < nc; ++k) consider(cands[k].vertex, cands[k].ref, true);
+        // Same-plane candidates: the apex of he's triangle lies left of he,
+        // the apex across it right; exactly one of them is on the far side.
+        const std::uint32_t far_he = near > 0 ? same.halfedges[he] : he;
+        if (far_he != kNone) {
+            const std::uint32_t apex = same_off + same.triangles[prev_he(far_he)];
+            assert(apex != x);
+            assert(orient(g0, g1, g2, apex) == Sign::Positive);
+            consider(apex, far_he / 3, true);
+        }
+        // Other-plane candidates: neighbours of single strictly on the far side.
         const std::uint32_t sl = single - other_off;
-        for (std::uint32_t k = other_adj.start[sl]; k < other_adj.start[sl + 1]; ++k)
-            consider(other_off + other_adj.neighbor[k], other_adj.edge[k], false);
+        const Sign far_sign = near > 0 ? Sign::Negative : Sign::Positive;
+        for (std::uint32_t k = other_adj.start[sl]; k < other_adj.start[sl + 1]; ++k) {
+            const std::uint32_t v = other_off + other_adj.neighbor[k];
+            if (v == x) continue;
+            const Sign side = cross_sign(pt, ph, ps, xy(v), &out_.counters);
+            assert((side == far_sign) == (orient(g0, g1, g2, v) == Sign::Positive));
+            if (side == far_sign) consider(v, other_adj.edge[k], false);
+        }
         if (best == kNone) return;  // a convex-hull face
 
         SlabTet n;
         n.v = {g0, g1, g2, best};
         n.nbr = {kNone, kNone, kNone, kNone};
+        std::uint32_t j = kNone;
         std::uint32_t* slot = nullptr;
-        std::uint64_t key = 0;
         if (best_same) {
             n.kind = two_lower ? TetKind::T1 : TetKind::T2;
             (two_lower ? n.lower : n.upper) = best_ref;
             slot = two_lower ? &out_.t1_of_lower[best_ref] : &out_.t2_of_upper[best_ref];
+            j = *slot;
         } else {
             n.kind = TetKind::T12;
             const std::uint32_t same_edge = canonical(same, he);
             const std::uint32_t other_edge = canonical(two_lower ? hi_ : lo_, best_ref);
             n.lower = two_lower ? same_edge : other_edge;
             n.upper = two_lower ? other_edge : same_edge;
-            key = (static_cast<std::uint64_t>(n.lower) << 32) | n.upper;
-            auto it = t12_.find(key);
-            slot = it == t12_.end() ? nullptr : &it->second;
+            j = find_t12(n.lower, n.upper);
         }
-        std::uint32_t j = slot ? *slot : kNone;
         if (j == kNone) {
-            j = static_cast<std::uint32_t>(out_.tets.size());
             n.nbr[3] = i;
-            out_.tets.push_back(n);
-            if (best_same)
-                *slot = j;
-            else
-                t12_.emplace(key, j);
+            j = add(n);
+            if (best_same) {
+                *(two_lower ? &out_.t1_of_lower[best_ref] : &out_.t2_of_upper[best_ref]) = j;
+            } else {
+                t12_next_[j] = t12_head_[n.lower];
+                t12_head_[n.lower] = j;
+            }
         } else {
             link(j, i);
         }
@@ -261,11 +333,11 @@ private:
     const SliceTriangulation& hi_;
     std::uint32_t nlo_;
     Adjacency adj_lo_, adj_hi_;
-    std::uint32_t rank_offset_ = 0;
+    std::vector<Point3> p_;            ///< slab vertex -> lifted coordinates
+    std::vector<std::uint32_t> rank_;  ///< slab vertex -> perturbation rank
     SlabTetrahedra out_;
-    // Looked up by key only, never iterated: the output order does not
-    // depend on the hash function.
-    std::unordered_map<std::uint64_t, std::uint32_t> t12_;
+    std::vector<std::uint32_t> t12_head_;  ///< canonical lower halfedge -> a T12 over it
+    std::vector<std::uint32_t> t12_next_;  ///< tetrahedron -> next T12 over its lower edge
 };
 
 }  // namespace

@@ -1,0 +1,150 @@
+// The optimised slab builder (bg_tetra.cpp) against the first one, kept as
+// detail::build_slab_tetrahedra_reference: the same tetrahedra (as sorted
+// vertex quadruples, and array for array, since both make the same
+// decisions in the same order) and a valid slab (check_slab) on random
+// sets, grids, identical polygons, concentric circles, tiny and nearly
+// collinear sets. The 2D triangulations come from triangulate() (vertex ids
+// are the perturbation ranks, as BG requires).
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <set>
+#include <vector>
+
+#include "cmbg/bg.hpp"
+#include "cmbg/delaunay.hpp"
+#include "test_bg_util.hpp"
+#include "test_rng.hpp"
+
+using namespace cmbg;
+
+namespace {
+
+using Quad = std::array<std::uint32_t, 4>;
+
+SliceTriangulation slice(const std::vector<Point2>& p) {
+    const Triangulation dt = triangulate(p);
+    SliceTriangulation t;
+    t.points = p;
+    for (std::uint32_t i = 0; i < p.size(); ++i) t.rank.push_back(i);
+    t.triangles = dt.triangles;
+    t.halfedges = dt.halfedges;
+    t.inside.assign(dt.triangle_count(), 1);
+    return t;
+}
+
+std::set<Quad> quads(const SlabTetrahedra& s) {
+    std::set<Quad> out;
+    for (const SlabTet& t : s.tets) {
+        Quad q = t.v;
+        std::sort(q.begin(), q.end());
+        out.insert(q);
+    }
+    return out;
+}
+
+void expect_same(const SliceTriangulation& lo, const SliceTriangulation& hi) {
+    REQUIRE(!lo.triangles.empty());
+    REQUIRE(!hi.triangles.empty());
+    const SlabTetrahedra fast = build_slab_tetrahedra(lo, hi);
+    const SlabTetrahedra ref = detail::build_slab_tetrahedra_reference(lo, hi);
+    CHECK(check_slab(lo, hi, fast) == "");
+    CHECK(check_slab(lo, hi, ref) == "");
+    CHECK(fast.tets.size() == ref.tets.size());
+    CHECK(quads(fast) == quads(ref));
+    bool same_arrays = fast.tets.size() == ref.tets.size() && fast.t1_of_lower == ref.t1_of_lower &&
+                       fast.t2_of_upper == ref.t2_of_upper;
+    for (std::size_t i = 0; same_arrays && i < fast.tets.size(); ++i)
+        same_arrays = fast.tets[i].v == ref.tets[i].v && fast.tets[i].nbr == ref.tets[i].nbr &&
+                      fast.tets[i].kind == ref.tets[i].kind &&
+                      fast.tets[i].lower == ref.tets[i].lower &&
+                      fast.tets[i].upper == ref.tets[i].upper;
+    CHECK(same_arrays);
+}
+
+void expect_same(const std::vector<Point2>& a, const std::vector<Point2>& b) {
+    expect_same(slice(a), slice(b));
+}
+
+std::vector<Point2> random_points(testrng::SplitMix64& rng, int n, double scale, double dx) {
+    std::vector<Point2> p;
+    for (int i = 0; i < n; ++i) p.push_back({dx + scale * rng.uniform(), scale * rng.uniform()});
+    return p;
+}
+
+std::vector<Point2> grid(int nx, int ny, double step, double ox, double oy) {
+    std::vector<Point2> p;
+    for (int i = 0; i < nx; ++i)
+        for (int j = 0; j < ny; ++j) p.push_back({ox + i * step, oy + j * step});
+    return p;
+}
+
+std::vector<Point2> ngon(double cx, double cy, double r, int n, double phase) {
+    std::vector<Point2> p;
+    for (int k = 0; k < n; ++k) {
+        const double t = phase + 2 * M_PI * k / n;
+        p.push_back({cx + r * std::cos(t), cy + r * std::sin(t)});
+    }
+    return p;
+}
+
+std::vector<Point2> rings(int count, int n, double phase) {
+    std::vector<Point2> p;
+    for (int k = 1; k <= count; ++k) {
+        const std::vector<Point2> r = ngon(0, 0, k, n, phase);
+        p.insert(p.end(), r.begin(), r.end());
+    }
+    return p;
+}
+
+}  // namespace
+
+TEST_SUITE("bg") {
+
+TEST_CASE("slab builder = reference builder: random point sets") {
+    testrng::SplitMix64 rng(4242);
+    for (int trial = 0; trial < 30; ++trial) {
+        CAPTURE(trial);
+        const int n = 3 + rng.below(300), m = 3 + rng.below(300);
+        expect_same(random_points(rng, n, 1.0, 0.0),
+                    random_points(rng, m, 0.5 + rng.uniform(), rng.uniform(-0.5, 0.5)));
+    }
+}
+
+TEST_CASE("slab builder = reference builder: grids, the same grid on both slices") {
+    expect_same(grid(12, 12, 1.0, 0, 0), grid(12, 12, 1.0, 0, 0));
+    expect_same(grid(10, 7, 1.0, 0, 0), grid(10, 7, 1.0, 0.5, 0.5));
+    expect_same(grid(9, 9, 1.0, 0, 0), grid(5, 5, 2.0, 0, 0));  // every other point above
+    expect_same(grid(8, 3, 1.0, 0, 0), grid(8, 3, 1.0, 20, 0));  // far apart
+}
+
+TEST_CASE("slab builder = reference builder: identical polygons and concentric circles") {
+    expect_same(ngon(0, 0, 1, 64, 0), ngon(0, 0, 1, 64, 0));
+    expect_same(ngon(0, 0, 1, 40, 0), ngon(0.1, -0.2, 1.3, 40, 0.05));
+    expect_same(rings(6, 32, 0), rings(6, 32, 0));
+    expect_same(rings(5, 24, 0), rings(4, 24, M_PI / 24));
+    // Cocircular on one slice, random on the other.
+    testrng::SplitMix64 rng(99);
+    expect_same(rings(4, 20, 0), random_points(rng, 80, 6.0, -3.0));
+}
+
+TEST_CASE("slab builder = reference builder: tiny and nearly collinear sets") {
+    const std::vector<Point2> tri = {{0, 0}, {1, 0}, {0, 1}};
+    expect_same(tri, tri);
+    expect_same(tri, std::vector<Point2>{{5, 5}, {6, 5}, {5, 7}});
+    expect_same(std::vector<Point2>{{0, 0}, {1, 0}, {1, 1}, {0, 1}}, tri);
+    // Many collinear points and one off the line, on each slice.
+    std::vector<Point2> line, cross_line;
+    for (int k = 0; k < 20; ++k) line.push_back({static_cast<double>(k), 0.0});
+    line.push_back({7.5, 1.0});
+    for (int k = 0; k < 15; ++k) cross_line.push_back({3.0, static_cast<double>(k) - 7.0});
+    cross_line.push_back({2.0, 0.25});
+    expect_same(line, line);
+    expect_same(line, cross_line);
+    // The brute-force triangulation as input, as in test_bg_tetra.cpp.
+    expect_same(bgtest::brute_dt(grid(3, 3, 1.0, 0, 0)), bgtest::brute_dt(grid(3, 3, 1.0, 0, 0)));
+}
+
+}  // TEST_SUITE
