@@ -11,8 +11,9 @@
 // The candidate on the far side of the face whose sphere through the face
 // contains no other candidate (insphere_sos) is the neighbour tetrahedron.
 //
-// Cost (callgrind, see bench/README.md). The decisions are those of the
-// first builder (bg_tetra_reference.cpp, the tests' oracle, same output), but:
+// Cost (callgrind, see bench/README.md). Each decision is the one the first
+// builder (bg_tetra_reference.cpp, the tests' oracle) makes on the same
+// face, but:
 //   - which side of a face a point lies on is orient3d of lifted points
 //     whose z are 0 or 1; it equals the sign of the 2D cross product
 //     (p2 - p1) x (v - r), r the face's point in v's plane (the plane of the
@@ -23,8 +24,18 @@
 //     follows from the positive orientation of the tetrahedron (no call);
 //   - lifted coordinates and ranks are flat arrays built once;
 //   - a T12 is found by the chain of T12 over its lower edge (flat arrays,
-//     a few entries) instead of a hash map keyed by the edge pair, whose
-//     random accesses made the build grow superlinearly at 10^6 points.
+//     a few entries) instead of a hash map keyed by the edge pair;
+//   - the builder renumbers each slice's vertices in the order they first
+//     appear in its triangle array (which the Delaunay kernel leaves in
+//     roughly spatial order) and maps the tetrahedra back at the end: with
+//     the caller's order (random in the bench) nearly every vertex access of
+//     the growing front missed the caches, and the build grew as n^1.4 from
+//     10^5 to 10^6 points per slice although its instruction count is linear;
+//   - faces are wrapped depth first (newest tetrahedron first), so that
+//     consecutive wraps touch neighbouring memory; breadth first (the first
+//     builder) jumps around a growing ring of open faces.
+// Measured at 10^6 uniform points per slice: 16 s -> 6 s, 3.5x the time of
+// the two 2D triangulations (bench/bench_bg).
 #include <algorithm>
 #include <cassert>
 
@@ -63,6 +74,34 @@ inline Sign cross_sign(Point2 a, Point2 b, Point2 c, Point2 d, PredicateCounters
                                   {d.x, d.y, 1.0});
 }
 
+/// One slice renumbered for locality: local vertex ids in the order of
+/// first appearance in the triangle array (halfedge and triangle indices
+/// unchanged).
+struct LocalSlice {
+    std::vector<std::uint32_t> triangles;  ///< as SliceTriangulation::triangles, local ids
+    std::vector<std::uint32_t> global;     ///< local id -> the caller's vertex id
+
+    explicit LocalSlice(const SliceTriangulation& t) {
+        std::vector<std::uint32_t> local(t.points.size(), kNone);
+        global.reserve(t.points.size());
+        triangles.resize(t.triangles.size());
+        for (std::size_t e = 0; e < t.triangles.size(); ++e) {
+            const std::uint32_t g = t.triangles[e];
+            if (local[g] == kNone) {
+                local[g] = static_cast<std::uint32_t>(global.size());
+                global.push_back(g);
+            }
+            triangles[e] = local[g];
+        }
+        // Points on no triangle (merged duplicates) last, so that every id has a slot.
+        for (std::uint32_t g = 0; g < t.points.size(); ++g)
+            if (local[g] == kNone) {
+                local[g] = static_cast<std::uint32_t>(global.size());
+                global.push_back(g);
+            }
+    }
+};
+
 /// Vertex neighbours of a triangulation in compressed rows, each with the
 /// halfedge that joins them (either direction).
 struct Adjacency {
@@ -70,14 +109,14 @@ struct Adjacency {
     std::vector<std::uint32_t> neighbor;  ///< neighbour vertex
     std::vector<std::uint32_t> edge;      ///< a halfedge between the two
 
-    explicit Adjacency(const SliceTriangulation& t) {
-        const std::size_t n = t.points.size();
+    Adjacency(const std::vector<std::uint32_t>& triangles,
+              const std::vector<std::uint32_t>& halfedges, std::size_t n) {
         start.assign(n + 1, 0);
-        auto each = [&t](auto&& f) {
-            for (std::uint32_t e = 0; e < t.triangles.size(); ++e) {
-                const std::uint32_t a = t.triangles[e], b = t.triangles[next_he(e)];
+        auto each = [&](auto&& f) {
+            for (std::uint32_t e = 0; e < triangles.size(); ++e) {
+                const std::uint32_t a = triangles[e], b = triangles[next_he(e)];
                 f(a, b, e);
-                if (t.halfedges[e] == kNone) f(b, a, e);  // hull edge: the other direction too
+                if (halfedges[e] == kNone) f(b, a, e);  // hull edge: the other direction too
             }
         };
         each([&](std::uint32_t a, std::uint32_t, std::uint32_t) { ++start[a + 1]; });
@@ -93,10 +132,10 @@ struct Adjacency {
 };
 
 /// The halfedge of triangle tri joining a and b (in either direction).
-std::uint32_t edge_in_triangle(const SliceTriangulation& t, std::uint32_t tri, std::uint32_t a,
-                               std::uint32_t b) {
+std::uint32_t edge_in_triangle(const std::vector<std::uint32_t>& triangles, std::uint32_t tri,
+                               std::uint32_t a, std::uint32_t b) {
     for (std::uint32_t e = 3 * tri; e < 3 * tri + 3; ++e) {
-        const std::uint32_t u = t.triangles[e], v = t.triangles[next_he(e)];
+        const std::uint32_t u = triangles[e], v = triangles[next_he(e)];
         if ((u == a && v == b) || (u == b && v == a)) return e;
     }
     assert(false && "edge not in triangle");
@@ -107,19 +146,21 @@ class SlabBuilder {
 public:
     SlabBuilder(const SliceTriangulation& lower, const SliceTriangulation& upper)
         : lo_(lower), hi_(upper), nlo_(static_cast<std::uint32_t>(lower.points.size())),
-          adj_lo_(lower), adj_hi_(upper) {
+          loc_lo_(lower), loc_hi_(upper),
+          adj_lo_(loc_lo_.triangles, lower.halfedges, lower.points.size()),
+          adj_hi_(loc_hi_.triangles, upper.halfedges, upper.points.size()) {
         std::uint32_t rank_offset = 0;
         for (std::uint32_t r : lower.rank) rank_offset = std::max(rank_offset, r + 1);
         const std::size_t nv = lower.points.size() + upper.points.size();
         p_.reserve(nv);
         rank_.reserve(nv);
-        for (std::uint32_t v = 0; v < nlo_; ++v) {
-            p_.push_back({lower.points[v].x, lower.points[v].y, 0.0});
-            rank_.push_back(lower.rank[v]);
+        for (std::uint32_t g : loc_lo_.global) {
+            p_.push_back({lower.points[g].x, lower.points[g].y, 0.0});
+            rank_.push_back(lower.rank[g]);
         }
-        for (std::uint32_t v = 0; v < upper.points.size(); ++v) {
-            p_.push_back({upper.points[v].x, upper.points[v].y, 1.0});
-            rank_.push_back(rank_offset + upper.rank[v]);
+        for (std::uint32_t g : loc_hi_.global) {
+            p_.push_back({upper.points[g].x, upper.points[g].y, 1.0});
+            rank_.push_back(rank_offset + upper.rank[g]);
         }
     }
 
@@ -132,9 +173,23 @@ public:
         out_.tets.reserve(points * kTetsPerPoint);
         t12_next_.reserve(points * kTetsPerPoint);
         seed();
-        for (std::uint32_t i = 0; i < out_.tets.size(); ++i)
-            for (int f = 0; f < 4; ++f)
-                if (out_.tets[i].nbr[f] == kNone) wrap(i, f);
+        // Depth first (newest tetrahedron first): consecutive wraps stay next
+        // to each other, where breadth first jumps around a growing ring.
+        std::vector<std::uint32_t> todo{0};
+        while (!todo.empty()) {
+            const std::uint32_t i = todo.back();
+            todo.pop_back();
+            for (int f = 0; f < 4; ++f) {
+                if (out_.tets[i].nbr[f] != kNone) continue;
+                const std::size_t before = out_.tets.size();
+                wrap(i, f);
+                if (out_.tets.size() > before) todo.push_back(static_cast<std::uint32_t>(before));
+            }
+        }
+        // Back to the caller's vertex ids.
+        for (SlabTet& t : out_.tets)
+            for (std::uint32_t& v : t.v)
+                v = lower(v) ? loc_lo_.global[v] : nlo_ + loc_hi_.global[v - nlo_];
         return std::move(out_);
     }
 
@@ -162,9 +217,13 @@ private:
     /// The first tetrahedron: lower triangle 0 and the upper point nearest
     /// its circumcenter, found by a greedy walk over DT(upper).
     void seed() {
-        const std::uint32_t a = lo_.triangles[0], b = lo_.triangles[1], c = lo_.triangles[2];
+        const std::uint32_t a = loc_lo_.triangles[0], b = loc_lo_.triangles[1],
+                            c = loc_lo_.triangles[2];
         // (b, a, c) is positively oriented with any point above the lower plane.
-        std::uint32_t q = nlo_;
+        // The walk starts at the caller's upper vertex 0 (as the reference builder).
+        std::uint32_t q = nlo_ + loc_hi_.triangles[0];
+        for (std::uint32_t l = 0; l < loc_hi_.global.size(); ++l)
+            if (loc_hi_.global[l] == 0) q = nlo_ + l;
         for (bool moved = true; moved;) {
             moved = false;
             const std::uint32_t ql = q - nlo_;
@@ -216,6 +275,7 @@ private:
                 single = v;
         }
         const SliceTriangulation& same = two_lower ? lo_ : hi_;
+        const std::vector<std::uint32_t>& same_tri = two_lower ? loc_lo_.triangles : loc_hi_.triangles;
         const Adjacency& other_adj = two_lower ? adj_hi_ : adj_lo_;
         const std::uint32_t same_off = two_lower ? 0 : nlo_, other_off = two_lower ? nlo_ : 0;
         const std::uint32_t he = plane_edge(t, pair[0] - same_off, pair[1] - same_off, two_lower);
@@ -233,8 +293,8 @@ private:
         // Sides within the slice planes: the face's plane meets the plane of
         // its edge in the line of he (tail -> head) and the other plane in
         // the parallel line through single; one side of both lines is far.
-        const std::uint32_t tail = same_off + same.triangles[he];
-        const std::uint32_t head = same_off + same.triangles[next_he(he)];
+        const std::uint32_t tail = same_off + same_tri[he];
+        const std::uint32_t head = same_off + same_tri[next_he(he)];
         const Point2 pt = xy(tail), ph = xy(head), ps = xy(single);
         const std::uint32_t x = t.v[f];
         // near: +1 when the tetrahedron's own vertex x is left of the line.
@@ -255,7 +315,7 @@ private:
         // the apex across it right; exactly one of them is on the far side.
         const std::uint32_t far_he = near > 0 ? same.halfedges[he] : he;
         if (far_he != kNone) {
-            const std::uint32_t apex = same_off + same.triangles[prev_he(far_he)];
+            const std::uint32_t apex = same_off + same_tri[prev_he(far_he)];
             assert(apex != x);
             assert(orient(g0, g1, g2, apex) == Sign::Positive);
             consider(apex, far_he / 3, true);
@@ -324,14 +384,15 @@ private:
     /// from the tetrahedron's own references (no search).
     std::uint32_t plane_edge(const SlabTet& t, std::uint32_t a, std::uint32_t b,
                              bool is_lower) const {
-        const SliceTriangulation& s = is_lower ? lo_ : hi_;
+        const std::vector<std::uint32_t>& tri = is_lower ? loc_lo_.triangles : loc_hi_.triangles;
         if (t.kind == TetKind::T12) return is_lower ? t.lower : t.upper;
-        return edge_in_triangle(s, is_lower ? t.lower : t.upper, a, b);
+        return edge_in_triangle(tri, is_lower ? t.lower : t.upper, a, b);
     }
 
     const SliceTriangulation& lo_;
     const SliceTriangulation& hi_;
     std::uint32_t nlo_;
+    LocalSlice loc_lo_, loc_hi_;  ///< the builder works on these local vertex ids
     Adjacency adj_lo_, adj_hi_;
     std::vector<Point3> p_;            ///< slab vertex -> lifted coordinates
     std::vector<std::uint32_t> rank_;  ///< slab vertex -> perturbation rank

@@ -2,9 +2,9 @@
 // oracle of the optimised one in bg_tetra.cpp: gift-wrapping across faces
 // over candidates taken from the two 2D triangulations, with orient3d /
 // insphere_sos on lifted points for every decision and a hash map from
-// (lower edge, upper edge) to the T12 tetrahedron. Same output (tetrahedra,
-// order, vertex order, neighbours) as build_slab_tetrahedra; only the tests
-// call it.
+// (lower edge, upper edge) to the T12 tetrahedron, wrapping breadth first.
+// The same tetrahedra as build_slab_tetrahedra (the perturbed Delaunay
+// tetrahedra are unique), in another order; only the tests call it.
 //
 //   a face with two lower vertices p1 p2 (a lower edge e) and one upper q:
 //

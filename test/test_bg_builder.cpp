@@ -1,7 +1,8 @@
 // The optimised slab builder (bg_tetra.cpp) against the first one, kept as
 // detail::build_slab_tetrahedra_reference: the same tetrahedra (as sorted
-// vertex quadruples, and array for array, since both make the same
-// decisions in the same order) and a valid slab (check_slab) on random
+// vertex quadruples; the order differs, the new builder wraps depth first),
+// the same T1 / T2 on every slice triangle, and a valid slab (check_slab)
+// on random
 // sets, grids, identical polygons, concentric circles, tiny and nearly
 // collinear sets. The 2D triangulations come from triangulate() (vertex ids
 // are the perturbation ranks, as BG requires).
@@ -54,14 +55,20 @@ void expect_same(const SliceTriangulation& lo, const SliceTriangulation& hi) {
     CHECK(check_slab(lo, hi, ref) == "");
     CHECK(fast.tets.size() == ref.tets.size());
     CHECK(quads(fast) == quads(ref));
-    bool same_arrays = fast.tets.size() == ref.tets.size() && fast.t1_of_lower == ref.t1_of_lower &&
-                       fast.t2_of_upper == ref.t2_of_upper;
-    for (std::size_t i = 0; same_arrays && i < fast.tets.size(); ++i)
-        same_arrays = fast.tets[i].v == ref.tets[i].v && fast.tets[i].nbr == ref.tets[i].nbr &&
-                      fast.tets[i].kind == ref.tets[i].kind &&
-                      fast.tets[i].lower == ref.tets[i].lower &&
-                      fast.tets[i].upper == ref.tets[i].upper;
-    CHECK(same_arrays);
+    // Each slice triangle carries the same T1 / T2 in both.
+    auto sorted = [](const SlabTet& t) {
+        Quad q = t.v;
+        std::sort(q.begin(), q.end());
+        return q;
+    };
+    REQUIRE(fast.t1_of_lower.size() == ref.t1_of_lower.size());
+    REQUIRE(fast.t2_of_upper.size() == ref.t2_of_upper.size());
+    bool same_carriers = true;
+    for (std::size_t k = 0; k < fast.t1_of_lower.size(); ++k)
+        same_carriers &= sorted(fast.tets[fast.t1_of_lower[k]]) == sorted(ref.tets[ref.t1_of_lower[k]]);
+    for (std::size_t k = 0; k < fast.t2_of_upper.size(); ++k)
+        same_carriers &= sorted(fast.tets[fast.t2_of_upper[k]]) == sorted(ref.tets[ref.t2_of_upper[k]]);
+    CHECK(same_carriers);
 }
 
 void expect_same(const std::vector<Point2>& a, const std::vector<Point2>& b) {

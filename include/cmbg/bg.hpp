@@ -93,9 +93,9 @@ struct SlabTetrahedra {
 
 namespace detail {
 /// The first (session 1) builder, kept as the tests' oracle of
-/// build_slab_tetrahedra: the same gift-wrap with orient3d / insphere_sos on
-/// lifted points for every decision and a hash map for the T12. Same output,
-/// tetrahedron for tetrahedron (bg_tetra_reference.cpp).
+/// build_slab_tetrahedra: the same gift-wrap, breadth first, with orient3d /
+/// insphere_sos on lifted points for every decision and a hash map for the
+/// T12. The same tetrahedra in another order (bg_tetra_reference.cpp).
 [[nodiscard]] SlabTetrahedra build_slab_tetrahedra_reference(const SliceTriangulation& lower,
                                                              const SliceTriangulation& upper);
 }  // namespace detail
