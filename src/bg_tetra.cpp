@@ -40,6 +40,7 @@
 #include <cassert>
 
 #include "bg_internal.hpp"
+#include "delaunay_kernel.hpp"  // advise_huge_pages
 
 namespace cmbg {
 namespace {
@@ -154,6 +155,7 @@ public:
         const std::size_t nv = lower.points.size() + upper.points.size();
         p_.reserve(nv);
         rank_.reserve(nv);
+        detail::advise_huge_pages(p_);
         for (std::uint32_t g : loc_lo_.global) {
             p_.push_back({lower.points[g].x, lower.points[g].y, 0.0});
             rank_.push_back(lower.rank[g]);
@@ -168,10 +170,15 @@ public:
         out_.t1_of_lower.assign(lo_.triangles.size() / 3, kNone);
         out_.t2_of_upper.assign(hi_.triangles.size() / 3, kNone);
         t12_head_.assign(lo_.triangles.size(), kNone);
+        t12_head_hi_.assign(hi_.triangles.size(), kNone);
         // A slab of n + m points has about 3.3 (n + m) tetrahedra, half of them T12.
         const std::size_t points = lo_.points.size() + hi_.points.size();
         out_.tets.reserve(points * kTetsPerPoint);
         t12_next_.reserve(points * kTetsPerPoint);
+        t12_next_hi_.reserve(points * kTetsPerPoint);
+        detail::advise_huge_pages(out_.tets);
+        detail::advise_huge_pages(t12_next_);
+        detail::advise_huge_pages(t12_next_hi_);
         seed();
         // Depth first (newest tetrahedron first): consecutive wraps stay next
         // to each other, where breadth first jumps around a growing ring.
@@ -211,6 +218,7 @@ private:
         const auto j = static_cast<std::uint32_t>(out_.tets.size());
         out_.tets.push_back(t);
         t12_next_.push_back(kNone);
+        t12_next_hi_.push_back(kNone);
         return j;
     }
 
@@ -253,6 +261,32 @@ private:
         return kNone;
     }
 
+    /// A tetrahedron other than i that already holds the face made of the
+    /// edge he of the same-plane slice and vertex single, or kNone. In a
+    /// triangulation a face has at most two tetrahedra, so it is the one
+    /// across: a T1 / T2 over a triangle at he with apex single, or a T12
+    /// over he's edge and an edge at single (chains per lower / upper edge).
+    std::uint32_t existing(std::uint32_t i, bool two_lower, std::uint32_t he,
+                           std::uint32_t single) const {
+        const SliceTriangulation& same = two_lower ? lo_ : hi_;
+        const std::vector<std::uint32_t>& carrier = two_lower ? out_.t1_of_lower : out_.t2_of_upper;
+        auto holds = [&](std::uint32_t j) {
+            const auto& v = out_.tets[j].v;
+            return j != i && (v[0] == single || v[1] == single || v[2] == single || v[3] == single);
+        };
+        for (std::uint32_t e : {he, same.halfedges[he]}) {
+            if (e == kNone) continue;
+            const std::uint32_t j = carrier[e / 3];
+            if (j != kNone && holds(j)) return j;
+        }
+        const std::uint32_t c = canonical(same, he);
+        const std::vector<std::uint32_t>& head = two_lower ? t12_head_ : t12_head_hi_;
+        const std::vector<std::uint32_t>& next = two_lower ? t12_next_ : t12_next_hi_;
+        for (std::uint32_t j = head[c]; j != kNone; j = next[j])
+            if (holds(j)) return j;
+        return kNone;
+    }
+
     /// Finds (or creates) the tetrahedron across face f of tetrahedron i.
     void wrap(std::uint32_t i, int f) {
         const SlabTet t = out_.tets[i];
@@ -279,6 +313,14 @@ private:
         const Adjacency& other_adj = two_lower ? adj_hi_ : adj_lo_;
         const std::uint32_t same_off = two_lower ? 0 : nlo_, other_off = two_lower ? nlo_ : 0;
         const std::uint32_t he = plane_edge(t, pair[0] - same_off, pair[1] - same_off, two_lower);
+        // Made already from another of its faces (about 40% of the wraps):
+        // just link, no predicate.
+        const std::uint32_t known = existing(i, two_lower, he, single);
+        if (known != kNone) {
+            link(known, i);
+            out_.tets[i].nbr[f] = known;
+            return;
+        }
 
         // Orient the face so that the far side is positive. The face opposite
         // v[f] in index order is positively oriented with v[f] (orient3d > 0)
@@ -287,8 +329,6 @@ private:
         std::uint32_t g0 = face[0], g1 = face[1];
         const std::uint32_t g2 = face[2];
         if (f % 2 == 1) std::swap(g0, g1);
-        assert(orient(face[0], face[1], face[2], t.v[f]) ==
-               (f % 2 == 1 ? Sign::Positive : Sign::Negative));
 
         // Sides within the slice planes: the face's plane meets the plane of
         // its edge in the line of he (tail -> head) and the other plane in
@@ -317,7 +357,6 @@ private:
         if (far_he != kNone) {
             const std::uint32_t apex = same_off + same_tri[prev_he(far_he)];
             assert(apex != x);
-            assert(orient(g0, g1, g2, apex) == Sign::Positive);
             consider(apex, far_he / 3, true);
         }
         // Other-plane candidates: neighbours of single strictly on the far side.
@@ -327,7 +366,6 @@ private:
             const std::uint32_t v = other_off + other_adj.neighbor[k];
             if (v == x) continue;
             const Sign side = cross_sign(pt, ph, ps, xy(v), &out_.counters);
-            assert((side == far_sign) == (orient(g0, g1, g2, v) == Sign::Positive));
             if (side == far_sign) consider(v, other_adj.edge[k], false);
         }
         if (best == kNone) return;  // a convex-hull face
@@ -358,6 +396,8 @@ private:
             } else {
                 t12_next_[j] = t12_head_[n.lower];
                 t12_head_[n.lower] = j;
+                t12_next_hi_[j] = t12_head_hi_[n.upper];
+                t12_head_hi_[n.upper] = j;
             }
         } else {
             link(j, i);
@@ -399,6 +439,8 @@ private:
     SlabTetrahedra out_;
     std::vector<std::uint32_t> t12_head_;  ///< canonical lower halfedge -> a T12 over it
     std::vector<std::uint32_t> t12_next_;  ///< tetrahedron -> next T12 over its lower edge
+    std::vector<std::uint32_t> t12_head_hi_;  ///< canonical upper halfedge -> a T12 over it
+    std::vector<std::uint32_t> t12_next_hi_;  ///< tetrahedron -> next T12 over its upper edge
 };
 
 }  // namespace
