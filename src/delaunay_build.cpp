@@ -16,7 +16,11 @@ namespace {
 /// share a cell follow in id order.
 constexpr int kHilbertBits = 24;
 constexpr double kHilbertCells = 16777215.0;  // 2^24 - 1
-/// The first sorting pass buckets by the top 16 bits of the key.
+/// The first sorting pass buckets by the top bits of the key: about one
+/// bucket per point, at most 2^16. (A fixed 2^16 buckets cost more than the
+/// whole triangulation for the many small point sets of the mapping groups:
+/// 37% of `cmbg reconstruct` on femur_z20.cnt went to clearing and copying
+/// them.) Any bucket width gives the same order: buckets are ranges of keys.
 constexpr int kBucketBits = 16;
 
 /// One level of the Hilbert curve as a state machine: the state is the
@@ -108,7 +112,9 @@ std::vector<VertexIndex> insertion_order(const std::vector<Point2>& points, std:
     // Bucket pass on the top bits (counting sort), then each bucket by
     // (key, id): O(n) for spread-out points, O(n log n) at worst.
     const std::size_t n = ids.size();
-    constexpr int kShift = 2 * kHilbertBits + kBrioRoundBits - kBucketBits;
+    int bucket_bits = 1;
+    while (bucket_bits < kBucketBits && (std::size_t{1} << bucket_bits) < n) ++bucket_bits;
+    const int shift = 2 * kHilbertBits + kBrioRoundBits - bucket_bits;
     std::vector<Keyed> raw, keyed;
     raw.reserve(n);
     keyed.reserve(n);
@@ -116,17 +122,17 @@ std::vector<VertexIndex> insertion_order(const std::vector<Point2>& points, std:
     advise_huge_pages(keyed);
     raw.resize(n);
     keyed.resize(n);
-    std::vector<std::uint32_t> start((std::size_t{1} << kBucketBits) + 1, 0);
+    std::vector<std::uint32_t> start((std::size_t{1} << bucket_bits) + 1, 0);
     for (std::size_t i = 0; i < n; ++i) {
         const Point2 p = points[ids[i]];
         raw[i] = {(brio_round(ids[i]) << (2 * kHilbertBits)) |
                       hilbert_key(cell(p.x, box.lo.x, scale), cell(p.y, box.lo.y, scale)),
                   ids[i]};
-        ++start[(raw[i].key >> kShift) + 1];
+        ++start[(raw[i].key >> shift) + 1];
     }
     for (std::size_t b = 1; b < start.size(); ++b) start[b] += start[b - 1];
     std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) keyed[fill[raw[i].key >> kShift]++] = raw[i];
+    for (std::size_t i = 0; i < n; ++i) keyed[fill[raw[i].key >> shift]++] = raw[i];
     const auto less = [](const Keyed& l, const Keyed& r) {
         return l.key < r.key || (l.key == r.key && l.id < r.id);
     };
