@@ -182,7 +182,9 @@ TEST_CASE("mapping groups: no surface triangle joins contours of different calls
         CAPTURE(name);
         Stack st;
         st.slices = {rect_slice(e.lo, 0.0), rect_slice(e.up, 40.0)};
-        const auto [cm, bg] = run(st, 8.0);  // about 1/32 of the examples' diagonal
+        const std::pair<Tally, Tally> both = run(st, 8.0);  // about 1/32 of the examples' diagonal
+        const Tally& cm = both.first;
+        const Tally& bg = both.second;
         MESSAGE("Example " << name << ": " << cm.calls << " calls, " << cm.lateral
                            << " lateral triangles; direct BG joins contours of different calls in "
                            << bg.violations << " triangles");
@@ -205,9 +207,10 @@ TEST_CASE("mapping groups: no surface triangle joins contours of different calls
     stacks.push_back({"nested shells", nested_shells(4, 24)});
     stacks.push_back({"plate with holes", plate_with_holes(3, 4, 24)});
     stacks.push_back({"cup", cup(5, 24)});
-    for (auto& [name, st] : stacks) {
+    for (const auto& entry : stacks) {
+        const std::string& name = entry.first;
         CAPTURE(name);
-        const auto [cm, bg] = run(st, 0.0);
+        const Tally cm = run(entry.second, 0.0).first;
         CHECK(cm.lateral > 0);
         CHECK(cm.violations == 0);
     }
