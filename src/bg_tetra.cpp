@@ -34,8 +34,11 @@
 //   - faces are wrapped depth first (newest tetrahedron first), so that
 //     consecutive wraps touch neighbouring memory; breadth first (the first
 //     builder) jumps around a growing ring of open faces.
-// Measured at 10^6 uniform points per slice: 16 s -> 6 s, 3.5x the time of
-// the two 2D triangulations (bench/bench_bg).
+//   - a face whose far tetrahedron was already made from another of its
+//     faces (about 40% of the wraps) is linked without any predicate.
+// Measured at 10^6 uniform points per slice: 16 s -> 4.2-4.8 s, 3.0-3.2x
+// the time of the two 2D triangulations; 1.9x their instructions at 10^4
+// (bench/bench_bg, bench/README.md).
 #include <algorithm>
 #include <cassert>
 
