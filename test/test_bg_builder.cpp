@@ -155,3 +155,29 @@ TEST_CASE("slab builder = reference builder: tiny and nearly collinear sets") {
 }
 
 }  // TEST_SUITE
+
+TEST_SUITE("bg") {
+
+TEST_CASE("check_slab_surface: a valid prism passes, each corruption is reported") {
+    const std::vector<Point2> sq = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0.5, 0.4}};
+    const SliceTriangulation lo = slice(sq), hi = slice(sq);
+    const SlabSurface s = extract_slab_surface(lo, hi, build_slab_tetrahedra(lo, hi));
+    REQUIRE(check_slab_surface(lo, hi, s) == "");
+    REQUIRE(!s.lateral.empty());
+    SlabSurface dropped = s;
+    dropped.lateral.pop_back();
+    CHECK(check_slab_surface(lo, hi, dropped) != "");
+    SlabSurface doubled = s;
+    doubled.lateral.push_back(s.lateral.front());
+    CHECK(check_slab_surface(lo, hi, doubled).find("times in one direction") != std::string::npos);
+    SlabSurface flipped = s;
+    std::swap(flipped.lateral.front()[1], flipped.lateral.front()[2]);
+    CHECK(check_slab_surface(lo, hi, flipped) != "");
+    // Everything covered by kept tetrahedra: no caps. Add one: its edges are
+    // then used twice or on the wrong side.
+    SlabSurface capped = s;
+    capped.caps.push_back({lo.triangles[0], lo.triangles[1], lo.triangles[2]});
+    CHECK(check_slab_surface(lo, hi, capped) != "");
+}
+
+}  // TEST_SUITE
