@@ -10,11 +10,40 @@
 //
 // The candidate on the far side of the face whose sphere through the face
 // contains no other candidate (insphere_sos) is the neighbour tetrahedron.
+//
+// Cost (callgrind, see bench/README.md). Each decision is the one the first
+// builder (bg_tetra_reference.cpp, the tests' oracle) makes on the same
+// face, but:
+//   - which side of a face a point lies on is orient3d of lifted points
+//     whose z are 0 or 1; it equals the sign of the 2D cross product
+//     (p2 - p1) x (v - r), r the face's point in v's plane (the plane of the
+//     face meets each slice plane in a line parallel to p1p2). That sign is
+//     filtered with orient2d's error bound (the same evaluation order: four
+//     rounded differences, two products, one subtraction) and falls back to
+//     orient3d's exact stage. The side of the face's own opposite vertex
+//     follows from the positive orientation of the tetrahedron (no call);
+//   - lifted coordinates and ranks are flat arrays built once;
+//   - a T12 is found by the chain of T12 over its lower edge (flat arrays,
+//     a few entries) instead of a hash map keyed by the edge pair;
+//   - the builder renumbers each slice's vertices in the order they first
+//     appear in its triangle array (which the Delaunay kernel leaves in
+//     roughly spatial order) and maps the tetrahedra back at the end: with
+//     the caller's order (random in the bench) nearly every vertex access of
+//     the growing front missed the caches, and the build grew as n^1.4 from
+//     10^5 to 10^6 points per slice although its instruction count is linear;
+//   - faces are wrapped depth first (newest tetrahedron first), so that
+//     consecutive wraps touch neighbouring memory; breadth first (the first
+//     builder) jumps around a growing ring of open faces.
+//   - a face whose far tetrahedron was already made from another of its
+//     faces (about 40% of the wraps) is linked without any predicate.
+// Measured at 10^6 uniform points per slice: 16 s -> 4.2-4.8 s, 3.0-3.2x
+// the time of the two 2D triangulations; 1.9x their instructions at 10^4
+// (bench/bench_bg, bench/README.md).
 #include <algorithm>
 #include <cassert>
-#include <unordered_map>
 
-#include "cmbg/bg.hpp"
+#include "bg_internal.hpp"
+#include "delaunay_kernel.hpp"  // advise_huge_pages
 
 namespace cmbg {
 namespace {
@@ -32,6 +61,51 @@ inline std::uint32_t canonical(const SliceTriangulation& t, std::uint32_t e) {
     return tw == kNone ? e : std::min(e, tw);
 }
 
+/// Sign of the cross product (b - a) x (d - c), exactly: orient3d of a, b
+/// lifted to z = 0 and c, d lifted to z = 1 (expand its determinant along
+/// the z column). Filter: orient2d's, valid for this evaluation order.
+inline Sign cross_sign(Point2 a, Point2 b, Point2 c, Point2 d, PredicateCounters* counters) {
+    const double left = (b.x - a.x) * (d.y - c.y);
+    const double right = (b.y - a.y) * (d.x - c.x);
+    const double det = left - right;
+    const double permanent = std::fabs(left) + std::fabs(right);
+    ++counters->orient3d_calls;
+    Sign s;
+    // Underflow: two products, each multiplied by 1 (as in orient2d).
+    if (detail::filter_sign(det, permanent, detail::kOrient2dBound, 1.0, s)) return s;
+    ++counters->orient3d_exact;
+    return detail::orient3d_exact({a.x, a.y, 0.0}, {b.x, b.y, 0.0}, {c.x, c.y, 1.0},
+                                  {d.x, d.y, 1.0});
+}
+
+/// One slice renumbered for locality: local vertex ids in the order of
+/// first appearance in the triangle array (halfedge and triangle indices
+/// unchanged).
+struct LocalSlice {
+    std::vector<std::uint32_t> triangles;  ///< as SliceTriangulation::triangles, local ids
+    std::vector<std::uint32_t> global;     ///< local id -> the caller's vertex id
+
+    explicit LocalSlice(const SliceTriangulation& t) {
+        std::vector<std::uint32_t> local(t.points.size(), kNone);
+        global.reserve(t.points.size());
+        triangles.resize(t.triangles.size());
+        for (std::size_t e = 0; e < t.triangles.size(); ++e) {
+            const std::uint32_t g = t.triangles[e];
+            if (local[g] == kNone) {
+                local[g] = static_cast<std::uint32_t>(global.size());
+                global.push_back(g);
+            }
+            triangles[e] = local[g];
+        }
+        // Points on no triangle (merged duplicates) last, so that every id has a slot.
+        for (std::uint32_t g = 0; g < t.points.size(); ++g)
+            if (local[g] == kNone) {
+                local[g] = static_cast<std::uint32_t>(global.size());
+                global.push_back(g);
+            }
+    }
+};
+
 /// Vertex neighbours of a triangulation in compressed rows, each with the
 /// halfedge that joins them (either direction).
 struct Adjacency {
@@ -39,14 +113,14 @@ struct Adjacency {
     std::vector<std::uint32_t> neighbor;  ///< neighbour vertex
     std::vector<std::uint32_t> edge;      ///< a halfedge between the two
 
-    explicit Adjacency(const SliceTriangulation& t) {
-        const std::size_t n = t.points.size();
+    Adjacency(const std::vector<std::uint32_t>& triangles,
+              const std::vector<std::uint32_t>& halfedges, std::size_t n) {
         start.assign(n + 1, 0);
-        auto each = [&t](auto&& f) {
-            for (std::uint32_t e = 0; e < t.triangles.size(); ++e) {
-                const std::uint32_t a = t.triangles[e], b = t.triangles[next_he(e)];
+        auto each = [&](auto&& f) {
+            for (std::uint32_t e = 0; e < triangles.size(); ++e) {
+                const std::uint32_t a = triangles[e], b = triangles[next_he(e)];
                 f(a, b, e);
-                if (t.halfedges[e] == kNone) f(b, a, e);  // hull edge: the other direction too
+                if (halfedges[e] == kNone) f(b, a, e);  // hull edge: the other direction too
             }
         };
         each([&](std::uint32_t a, std::uint32_t, std::uint32_t) { ++start[a + 1]; });
@@ -62,10 +136,10 @@ struct Adjacency {
 };
 
 /// The halfedge of triangle tri joining a and b (in either direction).
-std::uint32_t edge_in_triangle(const SliceTriangulation& t, std::uint32_t tri, std::uint32_t a,
-                               std::uint32_t b) {
+std::uint32_t edge_in_triangle(const std::vector<std::uint32_t>& triangles, std::uint32_t tri,
+                               std::uint32_t a, std::uint32_t b) {
     for (std::uint32_t e = 3 * tri; e < 3 * tri + 3; ++e) {
-        const std::uint32_t u = t.triangles[e], v = t.triangles[next_he(e)];
+        const std::uint32_t u = triangles[e], v = triangles[next_he(e)];
         if ((u == a && v == b) || (u == b && v == a)) return e;
     }
     assert(false && "edge not in triangle");
@@ -76,46 +150,91 @@ class SlabBuilder {
 public:
     SlabBuilder(const SliceTriangulation& lower, const SliceTriangulation& upper)
         : lo_(lower), hi_(upper), nlo_(static_cast<std::uint32_t>(lower.points.size())),
-          adj_lo_(lower), adj_hi_(upper) {
-        for (std::uint32_t r : lower.rank) rank_offset_ = std::max(rank_offset_, r + 1);
+          loc_lo_(lower), loc_hi_(upper),
+          adj_lo_(loc_lo_.triangles, lower.halfedges, lower.points.size()),
+          adj_hi_(loc_hi_.triangles, upper.halfedges, upper.points.size()) {
+        std::uint32_t rank_offset = 0;
+        for (std::uint32_t r : lower.rank) rank_offset = std::max(rank_offset, r + 1);
+        const std::size_t nv = lower.points.size() + upper.points.size();
+        p_.reserve(nv);
+        rank_.reserve(nv);
+        detail::advise_huge_pages(p_);
+        for (std::uint32_t g : loc_lo_.global) {
+            p_.push_back({lower.points[g].x, lower.points[g].y, 0.0});
+            rank_.push_back(lower.rank[g]);
+        }
+        for (std::uint32_t g : loc_hi_.global) {
+            p_.push_back({upper.points[g].x, upper.points[g].y, 1.0});
+            rank_.push_back(rank_offset + upper.rank[g]);
+        }
     }
 
     SlabTetrahedra run() {
         out_.t1_of_lower.assign(lo_.triangles.size() / 3, kNone);
         out_.t2_of_upper.assign(hi_.triangles.size() / 3, kNone);
+        t12_head_.assign(lo_.triangles.size(), kNone);
+        t12_head_hi_.assign(hi_.triangles.size(), kNone);
         // A slab of n + m points has about 3.3 (n + m) tetrahedra, half of them T12.
         const std::size_t points = lo_.points.size() + hi_.points.size();
         out_.tets.reserve(points * kTetsPerPoint);
-        t12_.reserve(points * kTetsPerPoint / 2);
+        t12_next_.reserve(points * kTetsPerPoint);
+        t12_next_hi_.reserve(points * kTetsPerPoint);
+        detail::advise_huge_pages(out_.tets);
+        detail::advise_huge_pages(t12_next_);
+        detail::advise_huge_pages(t12_next_hi_);
         seed();
-        for (std::uint32_t i = 0; i < out_.tets.size(); ++i)
-            for (int f = 0; f < 4; ++f)
-                if (out_.tets[i].nbr[f] == kNone) wrap(i, f);
+        // Depth first (newest tetrahedron first): consecutive wraps stay next
+        // to each other, where breadth first jumps around a growing ring.
+        std::vector<std::uint32_t> todo{0};
+        while (!todo.empty()) {
+            const std::uint32_t i = todo.back();
+            todo.pop_back();
+            for (int f = 0; f < 4; ++f) {
+                if (out_.tets[i].nbr[f] != kNone) continue;
+                const std::size_t before = out_.tets.size();
+                wrap(i, f);
+                if (out_.tets.size() > before) todo.push_back(static_cast<std::uint32_t>(before));
+            }
+        }
+        // Back to the caller's vertex ids.
+        for (SlabTet& t : out_.tets)
+            for (std::uint32_t& v : t.v)
+                v = lower(v) ? loc_lo_.global[v] : nlo_ + loc_hi_.global[v - nlo_];
         return std::move(out_);
     }
 
 private:
     bool lower(std::uint32_t v) const { return v < nlo_; }
-    Point3 pt(std::uint32_t v) const { return lifted(lo_, hi_, v); }
-    std::uint32_t rank(std::uint32_t v) const {
-        return lower(v) ? lo_.rank[v] : rank_offset_ + hi_.rank[v - nlo_];
-    }
+    Point2 xy(std::uint32_t v) const { return {p_[v].x, p_[v].y}; }
     Sign orient(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d) {
-        return orient3d(pt(a), pt(b), pt(c), pt(d), &out_.counters);
+        return orient3d(p_[a], p_[b], p_[c], p_[d], &out_.counters);
     }
     /// Is e inside the sphere through a, b, c, d (positively oriented)?
     bool inside(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d,
                 std::uint32_t e) {
-        return insphere_sos(pt(a), pt(b), pt(c), pt(d), pt(e), rank(a), rank(b), rank(c),
-                            rank(d), rank(e), &out_.counters) == Sign::Positive;
+        return insphere_sos(p_[a], p_[b], p_[c], p_[d], p_[e], rank_[a], rank_[b], rank_[c],
+                            rank_[d], rank_[e], &out_.counters) == Sign::Positive;
+    }
+
+    /// Appends a tetrahedron (and its empty T12 chain link).
+    std::uint32_t add(const SlabTet& t) {
+        const auto j = static_cast<std::uint32_t>(out_.tets.size());
+        out_.tets.push_back(t);
+        t12_next_.push_back(kNone);
+        t12_next_hi_.push_back(kNone);
+        return j;
     }
 
     /// The first tetrahedron: lower triangle 0 and the upper point nearest
     /// its circumcenter, found by a greedy walk over DT(upper).
     void seed() {
-        const std::uint32_t a = lo_.triangles[0], b = lo_.triangles[1], c = lo_.triangles[2];
+        const std::uint32_t a = loc_lo_.triangles[0], b = loc_lo_.triangles[1],
+                            c = loc_lo_.triangles[2];
         // (b, a, c) is positively oriented with any point above the lower plane.
-        std::uint32_t q = nlo_;
+        // The walk starts at the caller's upper vertex 0 (as the reference builder).
+        std::uint32_t q = nlo_ + loc_hi_.triangles[0];
+        for (std::uint32_t l = 0; l < loc_hi_.global.size(); ++l)
+            if (loc_hi_.global[l] == 0) q = nlo_ + l;
         for (bool moved = true; moved;) {
             moved = false;
             const std::uint32_t ql = q - nlo_;
@@ -135,13 +254,41 @@ private:
         t.lower = 0;
         assert(orient(b, a, c, q) == Sign::Positive);
         out_.t1_of_lower[0] = 0;
-        out_.tets.push_back(t);
+        add(t);
     }
 
-    struct Candidate {
-        std::uint32_t vertex;
-        std::uint32_t ref;  ///< triangle (same-plane apex) or halfedge (other plane)
-    };
+    /// The T12 over canonical lower edge el and canonical upper edge eu, or kNone.
+    std::uint32_t find_t12(std::uint32_t el, std::uint32_t eu) const {
+        for (std::uint32_t j = t12_head_[el]; j != kNone; j = t12_next_[j])
+            if (out_.tets[j].upper == eu) return j;
+        return kNone;
+    }
+
+    /// A tetrahedron other than i that already holds the face made of the
+    /// edge he of the same-plane slice and vertex single, or kNone. In a
+    /// triangulation a face has at most two tetrahedra, so it is the one
+    /// across: a T1 / T2 over a triangle at he with apex single, or a T12
+    /// over he's edge and an edge at single (chains per lower / upper edge).
+    std::uint32_t existing(std::uint32_t i, bool two_lower, std::uint32_t he,
+                           std::uint32_t single) const {
+        const SliceTriangulation& same = two_lower ? lo_ : hi_;
+        const std::vector<std::uint32_t>& carrier = two_lower ? out_.t1_of_lower : out_.t2_of_upper;
+        auto holds = [&](std::uint32_t j) {
+            const auto& v = out_.tets[j].v;
+            return j != i && (v[0] == single || v[1] == single || v[2] == single || v[3] == single);
+        };
+        for (std::uint32_t e : {he, same.halfedges[he]}) {
+            if (e == kNone) continue;
+            const std::uint32_t j = carrier[e / 3];
+            if (j != kNone && holds(j)) return j;
+        }
+        const std::uint32_t c = canonical(same, he);
+        const std::vector<std::uint32_t>& head = two_lower ? t12_head_ : t12_head_hi_;
+        const std::vector<std::uint32_t>& next = two_lower ? t12_next_ : t12_next_hi_;
+        for (std::uint32_t j = head[c]; j != kNone; j = next[j])
+            if (holds(j)) return j;
+        return kNone;
+    }
 
     /// Finds (or creates) the tetrahedron across face f of tetrahedron i.
     void wrap(std::uint32_t i, int f) {
@@ -165,68 +312,96 @@ private:
                 single = v;
         }
         const SliceTriangulation& same = two_lower ? lo_ : hi_;
+        const std::vector<std::uint32_t>& same_tri = two_lower ? loc_lo_.triangles : loc_hi_.triangles;
         const Adjacency& other_adj = two_lower ? adj_hi_ : adj_lo_;
         const std::uint32_t same_off = two_lower ? 0 : nlo_, other_off = two_lower ? nlo_ : 0;
         const std::uint32_t he = plane_edge(t, pair[0] - same_off, pair[1] - same_off, two_lower);
-
-        // Candidates: apexes of the triangles at the edge, neighbours of single.
-        Candidate cands[2];
-        int nc = 0;
-        for (std::uint32_t e : {he, same.halfedges[he]}) {
-            if (e == kNone) continue;
-            cands[nc++] = {same_off + same.triangles[prev_he(e)], e / 3};
+        // Made already from another of its faces (about 40% of the wraps):
+        // just link, no predicate.
+        const std::uint32_t known = existing(i, two_lower, he, single);
+        if (known != kNone) {
+            link(known, i);
+            out_.tets[i].nbr[f] = known;
+            return;
         }
-        const Sign side_x = orient(face[0], face[1], face[2], t.v[f]);
-        assert(side_x != Sign::Zero);
-        // Orient the face so that the far side is positive.
+
+        // Orient the face so that the far side is positive. The face opposite
+        // v[f] in index order is positively oriented with v[f] (orient3d > 0)
+        // exactly when f is odd (kOutwardFace lists it as an even permutation
+        // of that order for odd f, an odd one for even f).
         std::uint32_t g0 = face[0], g1 = face[1];
-        if (side_x == Sign::Positive) std::swap(g0, g1);
         const std::uint32_t g2 = face[2];
+        if (f % 2 == 1) std::swap(g0, g1);
+
+        // Sides within the slice planes: the face's plane meets the plane of
+        // its edge in the line of he (tail -> head) and the other plane in
+        // the parallel line through single; one side of both lines is far.
+        const std::uint32_t tail = same_off + same_tri[he];
+        const std::uint32_t head = same_off + same_tri[next_he(he)];
+        const Point2 pt = xy(tail), ph = xy(head), ps = xy(single);
+        const std::uint32_t x = t.v[f];
+        // near: +1 when the tetrahedron's own vertex x is left of the line.
+        int near = 1;  // T1 / T2: x is the apex of he's own triangle, left of he
+        if (t.kind == TetKind::T12) near = to_int(cross_sign(pt, ph, ps, xy(x), &out_.counters));
+        assert(near != 0);
+
         std::uint32_t best = kNone, best_ref = kNone;
         bool best_same = false;
         auto consider = [&](std::uint32_t v, std::uint32_t ref, bool same_plane) {
-            if (v == t.v[f]) return;
-            if (orient(g0, g1, g2, v) != Sign::Positive) return;
             if (best == kNone || inside(g0, g1, g2, best, v)) {
                 best = v;
                 best_ref = ref;
                 best_same = same_plane;
             }
         };
-        for (int k = 0; k < nc; ++k) consider(cands[k].vertex, cands[k].ref, true);
+        // Same-plane candidates: the apex of he's triangle lies left of he,
+        // the apex across it right; exactly one of them is on the far side.
+        const std::uint32_t far_he = near > 0 ? same.halfedges[he] : he;
+        if (far_he != kNone) {
+            const std::uint32_t apex = same_off + same_tri[prev_he(far_he)];
+            assert(apex != x);
+            consider(apex, far_he / 3, true);
+        }
+        // Other-plane candidates: neighbours of single strictly on the far side.
         const std::uint32_t sl = single - other_off;
-        for (std::uint32_t k = other_adj.start[sl]; k < other_adj.start[sl + 1]; ++k)
-            consider(other_off + other_adj.neighbor[k], other_adj.edge[k], false);
+        const Sign far_sign = near > 0 ? Sign::Negative : Sign::Positive;
+        for (std::uint32_t k = other_adj.start[sl]; k < other_adj.start[sl + 1]; ++k) {
+            const std::uint32_t v = other_off + other_adj.neighbor[k];
+            if (v == x) continue;
+            const Sign side = cross_sign(pt, ph, ps, xy(v), &out_.counters);
+            if (side == far_sign) consider(v, other_adj.edge[k], false);
+        }
         if (best == kNone) return;  // a convex-hull face
 
         SlabTet n;
         n.v = {g0, g1, g2, best};
         n.nbr = {kNone, kNone, kNone, kNone};
+        std::uint32_t j = kNone;
         std::uint32_t* slot = nullptr;
-        std::uint64_t key = 0;
         if (best_same) {
             n.kind = two_lower ? TetKind::T1 : TetKind::T2;
             (two_lower ? n.lower : n.upper) = best_ref;
             slot = two_lower ? &out_.t1_of_lower[best_ref] : &out_.t2_of_upper[best_ref];
+            j = *slot;
         } else {
             n.kind = TetKind::T12;
             const std::uint32_t same_edge = canonical(same, he);
             const std::uint32_t other_edge = canonical(two_lower ? hi_ : lo_, best_ref);
             n.lower = two_lower ? same_edge : other_edge;
             n.upper = two_lower ? other_edge : same_edge;
-            key = (static_cast<std::uint64_t>(n.lower) << 32) | n.upper;
-            auto it = t12_.find(key);
-            slot = it == t12_.end() ? nullptr : &it->second;
+            j = find_t12(n.lower, n.upper);
         }
-        std::uint32_t j = slot ? *slot : kNone;
         if (j == kNone) {
-            j = static_cast<std::uint32_t>(out_.tets.size());
             n.nbr[3] = i;
-            out_.tets.push_back(n);
-            if (best_same)
-                *slot = j;
-            else
-                t12_.emplace(key, j);
+            j = add(n);
+            if (best_same) {
+                *(two_lower ? &out_.t1_of_lower[best_ref] : &out_.t2_of_upper[best_ref]) = j;
+            } else {
+                t12_next_[j] = t12_head_[n.lower];
+                t12_head_[n.lower] = j;
+                t12_next_hi_[j] = t12_head_hi_[n.upper];
+                t12_head_hi_[n.upper] = j;
+            }
         } else {
             link(j, i);
         }
@@ -252,20 +427,23 @@ private:
     /// from the tetrahedron's own references (no search).
     std::uint32_t plane_edge(const SlabTet& t, std::uint32_t a, std::uint32_t b,
                              bool is_lower) const {
-        const SliceTriangulation& s = is_lower ? lo_ : hi_;
+        const std::vector<std::uint32_t>& tri = is_lower ? loc_lo_.triangles : loc_hi_.triangles;
         if (t.kind == TetKind::T12) return is_lower ? t.lower : t.upper;
-        return edge_in_triangle(s, is_lower ? t.lower : t.upper, a, b);
+        return edge_in_triangle(tri, is_lower ? t.lower : t.upper, a, b);
     }
 
     const SliceTriangulation& lo_;
     const SliceTriangulation& hi_;
     std::uint32_t nlo_;
+    LocalSlice loc_lo_, loc_hi_;  ///< the builder works on these local vertex ids
     Adjacency adj_lo_, adj_hi_;
-    std::uint32_t rank_offset_ = 0;
+    std::vector<Point3> p_;            ///< slab vertex -> lifted coordinates
+    std::vector<std::uint32_t> rank_;  ///< slab vertex -> perturbation rank
     SlabTetrahedra out_;
-    // Looked up by key only, never iterated: the output order does not
-    // depend on the hash function.
-    std::unordered_map<std::uint64_t, std::uint32_t> t12_;
+    std::vector<std::uint32_t> t12_head_;  ///< canonical lower halfedge -> a T12 over it
+    std::vector<std::uint32_t> t12_next_;  ///< tetrahedron -> next T12 over its lower edge
+    std::vector<std::uint32_t> t12_head_hi_;  ///< canonical upper halfedge -> a T12 over it
+    std::vector<std::uint32_t> t12_next_hi_;  ///< tetrahedron -> next T12 over its upper edge
 };
 
 }  // namespace
