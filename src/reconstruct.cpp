@@ -65,6 +65,9 @@ Error prepare_slice(Slice& slice, int index, const ReconstructOptions& options,
     Result<ConformingSlice> conf = subdivide_slice(slice, index, co);
     if (!conf.ok()) return conf.error;
     out.conforming = std::move(conf.value);
+    // The slabs triangulate subsets of the slice (triangulate_subset); the
+    // whole slice's DT is not used again.
+    out.conforming.dt = Triangulation{};
     return Error{};
 }
 
@@ -130,6 +133,21 @@ std::uint64_t cancel_opposite_pairs(std::vector<Tri>& tris) {
     return pairs;
 }
 
+/// How many slices each chunk of the stream holds, per thread: a step runs
+/// the slabs of one chunk while the next chunk is prepared, so about
+/// 2 * kChunkPerThread * threads + 1 prepared slices are alive at once;
+/// more per chunk means fewer barriers (idle threads) but more memory.
+constexpr std::size_t kChunkPerThread = 6;
+
+/// Frees what a slice's two slabs needed, keeping only its subdivided
+/// points for the assembly; the input contours go too (polygons hold copies
+/// and nothing downstream reads them).
+void drop_slice(detail::PreparedSlice& s, Slice& input, std::vector<Point2>& keep) {
+    keep = std::move(s.conforming.sub.points);
+    s = detail::PreparedSlice{};
+    std::vector<Contour>().swap(input.contours);
+}
+
 }  // namespace
 
 Result<Reconstruction> reconstruct(Stack stack, const ReconstructOptions& options) {
@@ -160,46 +178,92 @@ Result<Reconstruction> reconstruct(Stack stack, const ReconstructOptions& option
     const unsigned threads =
         options.threads ? options.threads : std::max(1u, std::thread::hardware_concurrency());
     const std::size_t n = stack.slices.size();
-    std::vector<detail::PreparedSlice> slices(n);
-    std::vector<std::vector<Repair>> slice_repairs(n);
-    std::vector<Error> slice_errors(n);
-    parallel_for(n, threads, [&](std::size_t i) {
-        slice_errors[i] = prepare_slice(stack.slices[i], static_cast<int>(i), options,
-                                        slice_repairs[i], slices[i]);
-    });
-    std::uint32_t offset = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-        if (!slice_errors[i].ok()) {
-            result.error = slice_errors[i];
-            if (result.error.where.file.empty()) result.error.where.file = stack.file;
-            return result;
-        }
-        report.input_repairs.insert(report.input_repairs.end(), slice_repairs[i].begin(),
-                                    slice_repairs[i].end());
-        report.conform.push_back(slices[i].conforming.stats);
-        slices[i].mesh_offset = offset;
-        offset += static_cast<std::uint32_t>(slices[i].conforming.sub.points.size());
-    }
     report.seconds_prepare = since(t0);
 
-    // Slabs k = 0 .. n: slab k lies between slice k - 1 and slice k (virtual
-    // empty slices at both ends give the end caps).
+    // The stream. Slab k = 0 .. n lies between slice k - 1 and slice k
+    // (virtual empty slices at both ends give the end caps); slice i is
+    // needed only by slabs i and i + 1. The slices are cut into chunks
+    // [a, b); step s prepares chunk s while it runs the slabs k in [a, b) of
+    // chunk s - 1 (and slab n after the last), one parallel_for over both
+    // kinds of task; then slices no later slab needs are dropped. Every
+    // task writes only its own slot, and errors and repairs are taken in
+    // slice order, so the result is the same for any thread count and the
+    // same as preparing everything first: the first slice error wins over
+    // any slab error, then the first slab error.
     t0 = Clock::now();
+    const std::size_t chunk = std::max<std::size_t>(1, kChunkPerThread * threads);
+    const std::size_t chunks = (n + chunk - 1) / chunk;
+    std::vector<detail::PreparedSlice> slices(n);
+    std::vector<std::vector<Point2>> points(n);  // subdivided points of dropped slices
+    std::vector<std::vector<Repair>> slice_repairs(n);
+    std::vector<Error> slice_errors(n);
     report.slabs.assign(n + 1, SlabReport{});
     std::vector<std::vector<Tri>> slab_tris(n + 1);
     std::vector<Error> slab_errors(n + 1);
-    parallel_for(n + 1, threads, [&](std::size_t k) {
-        const detail::PreparedSlice* lo = k > 0 ? &slices[k - 1] : nullptr;
-        const detail::PreparedSlice* hi = k < n ? &slices[k] : nullptr;
-        slab_errors[k] = detail::run_slab(lo, hi, static_cast<int>(k) - 1, options,
-                                          report.slabs[k], slab_tris[k]);
-    });
+    std::vector<double> task_seconds(n + n + 1, 0.0);  // prepare i, then slab k at n + k
+    bool slab_failed = false;
+    std::uint32_t offset = 0;
+    for (std::size_t step = 0; step <= chunks; ++step) {
+        const std::size_t pa = std::min(n, step * chunk), pb = std::min(n, pa + chunk);
+        const std::size_t sa = step == 0 ? 0 : std::min(n, (step - 1) * chunk);
+        const std::size_t sb = step == chunks ? n + 1 : (step == 0 ? 0 : pa);
+        const std::size_t slab_tasks = slab_failed ? 0 : sb - sa;
+        parallel_for(slab_tasks + (pb - pa), threads, [&](std::size_t t) {
+            const auto ts = Clock::now();
+            if (t < slab_tasks) {  // slabs first: they free memory soonest
+                const std::size_t k = sa + t;
+                const detail::PreparedSlice* lo = k > 0 ? &slices[k - 1] : nullptr;
+                const detail::PreparedSlice* hi = k < n ? &slices[k] : nullptr;
+                slab_errors[k] = detail::run_slab(lo, hi, static_cast<int>(k) - 1, options,
+                                                  report.slabs[k], slab_tris[k]);
+                task_seconds[n + k] = since(ts);
+                return;
+            }
+            const std::size_t i = pa + (t - slab_tasks);
+            slice_errors[i] = prepare_slice(stack.slices[i], static_cast<int>(i), options,
+                                            slice_repairs[i], slices[i]);
+            task_seconds[i] = since(ts);
+        });
+        for (std::size_t k = sa; k < sa + slab_tasks && !slab_failed; ++k)
+            slab_failed = !slab_errors[k].ok();
+        for (std::size_t i = pa; i < pb; ++i) {
+            if (!slice_errors[i].ok()) {
+                result.error = slice_errors[i];
+                if (result.error.where.file.empty()) result.error.where.file = stack.file;
+                return result;
+            }
+            report.input_repairs.insert(report.input_repairs.end(), slice_repairs[i].begin(),
+                                        slice_repairs[i].end());
+            std::vector<Repair>().swap(slice_repairs[i]);
+            report.conform.push_back(slices[i].conforming.stats);
+            slices[i].mesh_offset = offset;
+            offset += static_cast<std::uint32_t>(slices[i].conforming.sub.points.size());
+        }
+        // Slabs up to sb - 1 are done: slices below sb - 1 are not needed
+        // again (slice sb - 1 still is, by slab sb), nor any once a slab failed.
+        const std::size_t done = slab_failed ? pb : (sb == 0 ? 0 : sb - 1);
+        for (std::size_t i = sa == 0 ? 0 : sa - 1; i < std::min(done, n); ++i)
+            if (points[i].empty())
+                drop_slice(slices[i], stack.slices[i], points[i]);
+    }
     for (const Error& e : slab_errors)
         if (!e.ok()) {
             result.error = e;
             return result;
         }
-    report.seconds_slabs = since(t0);
+    // Prepare and slab tasks overlap: the stream's wall time is split
+    // between them in proportion to their summed task times.
+    {
+        const double wall = since(t0);
+        double prep = 0.0, all = 0.0;
+        for (std::size_t i = 0; i < task_seconds.size(); ++i) {
+            all += task_seconds[i];
+            if (i < n) prep += task_seconds[i];
+        }
+        const double share = all > 0.0 ? prep / all : 0.0;
+        report.seconds_prepare += wall * share;
+        report.seconds_slabs = wall * (1.0 - share);
+    }
 
     // Assemble: global vertices, all triangles in slab order.
     t0 = Clock::now();
@@ -224,17 +288,21 @@ Result<Reconstruction> reconstruct(Stack stack, const ReconstructOptions& option
     for (const Tri& t : tris)
         for (std::uint32_t v : t) new_id[v] = 0;
     TriangleMesh& mesh = result.value.mesh;
+    std::uint32_t first = 0;  // mesh id of slice i's vertex 0
     for (std::size_t i = 0; i < n; ++i) {
-        const SubdividedSlice& sub = slices[i].conforming.sub;
-        for (std::uint32_t v = 0; v < sub.points.size(); ++v) {
-            const std::uint32_t g = slices[i].mesh_offset + v;
+        const std::vector<Point2>& pts = points[i];
+        for (std::uint32_t v = 0; v < pts.size(); ++v) {
+            const std::uint32_t g = first + v;
             if (new_id[g] == kNone) continue;
             new_id[g] = static_cast<std::uint32_t>(mesh.vertices.size());
-            mesh.vertices.push_back({sub.points[v].x, sub.points[v].y, stack.slices[i].z});
+            mesh.vertices.push_back({pts[v].x, pts[v].y, stack.slices[i].z});
         }
+        first += static_cast<std::uint32_t>(pts.size());
+        std::vector<Point2>().swap(points[i]);
     }
-    mesh.triangles.reserve(tris.size());
-    for (const Tri& t : tris) mesh.triangles.push_back({new_id[t[0]], new_id[t[1]], new_id[t[2]]});
+    for (Tri& t : tris) t = {new_id[t[0]], new_id[t[1]], new_id[t[2]]};
+    std::vector<std::uint32_t>().swap(new_id);
+    mesh.triangles = std::move(tris);
     if (options.repair_pinches) report.pinch_repairs = repair_pinches(mesh);
     report.seconds_assemble = since(t0);
 
