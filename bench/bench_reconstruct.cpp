@@ -17,7 +17,8 @@
 // a hash of the mesh (same for both thread counts, or the row says so), and
 // growth exponents of the wall time between consecutive sizes.
 //
-// Environment: CMBG_BENCH_MESH=path/to/femur.off (default: extracted by the
+// Environment: CMBG_BENCH_WRITE=out.ply writes the child's mesh (format
+// by extension) to profile the B-Rep stage alone; CMBG_BENCH_MESH=path/to/femur.off (default: extracted by the
 // Makefile's caller into build/bench/meshes, see bench/README.md);
 // CMBG_BENCH_MAX=N skips synthetic stacks above N vertices (default 10^7;
 // the largest needs several GB and a minute or two).
@@ -44,8 +45,9 @@ constexpr double kRadiusSwing = 0.25;    ///< relative change of the radius alon
 constexpr double kWave3 = 0.07, kWave7 = 0.035;  ///< smooth boundary waves (3 and 7 lobes)
 constexpr double kJitter = 0.004;        ///< per-vertex radial noise (relative)
 constexpr double kHoleRadius = 0.4;      ///< hole radius relative to the blob's
-constexpr double kBranchRadius = 0.17;   ///< radius of each branch (absolute, cell units)
-constexpr double kBranchOffset = 0.22;   ///< branch centres at +-offset in x
+constexpr double kTrunkRadius = 0.3;     ///< constant radius of a blob that branches
+constexpr double kBranchRadius = 0.2;    ///< radius of each branch (absolute, cell units)
+constexpr double kBranchOffset = 0.23;   ///< branch centres at +-offset in x (rings stay apart)
 constexpr double kDefaultMax = 1e7;      ///< largest synthetic stack run by default
 
 /// A synthetic size: S slices, a k x k grid of blobs, v vertices per outer ring.
@@ -84,9 +86,11 @@ cmbg::Stack make_synthetic(const SyntheticSize& sz) {
             for (int j = 0; j < sz.grid; ++j) {
                 const int b = i * sz.grid + j;
                 const double phase = 0.7 * b;
-                const double r =
-                    kBlobRadius * (1.0 + kRadiusSwing * std::sin(kTwoPi * (1.3 * u) + phase));
                 const int type = b % 3;
+                // A branching blob keeps its radius so that both branches overlap it.
+                const double r = type == 2 ? kTrunkRadius
+                                           : kBlobRadius * (1.0 + kRadiusSwing *
+                                                                      std::sin(kTwoPi * (1.3 * u) + phase));
                 if (type == 2 && u >= 0.5) {  // a branch: two blobs above the middle
                     for (const double dx : {-kBranchOffset, kBranchOffset})
                         sl.contours.push_back(
@@ -164,6 +168,9 @@ int run_child(const std::string& name, unsigned threads) {
     }
     const cmbg::TriangleMesh& m = r.value.mesh;
     const cmbg::ReconstructReport& rep = r.value.report;
+    if (const char* out = std::getenv("CMBG_BENCH_WRITE"))  // the mesh, for profiling a stage alone
+        if (!cmbg::write_mesh_file(out, m).ok())
+            std::fprintf(stderr, "bench_reconstruct: cannot write %s\n", out);
     const double mesh_bytes = static_cast<double>(m.vertices.size() * sizeof(m.vertices[0]) +
                                                   m.triangles.size() * sizeof(m.triangles[0]));
     std::printf("ok %.0f %.0f %.6f %.6f %.6f %.6f %.6f %.6f %.0f %.0f %.0f %d %016" PRIx64 "\n", n,

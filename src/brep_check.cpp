@@ -107,8 +107,12 @@ double signed_volume(const TriangleMesh& mesh) {
     return v;
 }
 
-MeshReport check(const TriangleMesh& mesh, const CheckOptions& options) {
-    MeshReport rep;
+namespace {
+
+/// Everything check() reports except the self-intersections; its halfedges
+/// and per-edge arrays are freed on return, before the self-intersection
+/// test allocates its grid (the two peaks do not add up).
+void check_topology(const TriangleMesh& mesh, MeshReport& rep) {
     const HalfedgeMesh hm = build_halfedges(mesh);
     assert(check_halfedges(hm).empty());
     const std::uint32_t nv = hm.vertex_count, nf = hm.face_count(), ne = hm.edge_count();
@@ -259,6 +263,13 @@ MeshReport check(const TriangleMesh& mesh, const CheckOptions& options) {
         ++rep.boundary_loops[loop_of_root[root]];
     }
 
+}
+
+}  // namespace
+
+MeshReport check(const TriangleMesh& mesh, const CheckOptions& options) {
+    MeshReport rep;
+    check_topology(mesh, rep);
     if (options.self_intersections) rep.self_intersections = find_self_intersections(mesh);
     return rep;
 }

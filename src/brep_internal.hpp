@@ -1,6 +1,6 @@
 // brep_internal.hpp — small helpers shared by the brep*.cpp files (not
-// installed, not part of the API): a union-find over flat indices, and an
-// exact total order on coordinates.
+// installed, not part of the API): a union-find over flat indices, an
+// exact total order on coordinates, and the threaded self-intersection test.
 #pragma once
 
 #include <cstdint>
@@ -141,6 +141,11 @@ inline void corners_by_vertex(const HalfedgeMesh& hm, std::vector<std::uint32_t>
     for (std::uint32_t h = 0; h < nh; ++h)
         if (hm.edge[h] != kNone) corners[fill[hm.source({h}).idx]++] = h;
 }
+
+/// find_self_intersections (brep.hpp) on up to `threads` threads: the same
+/// report, field for field, for any thread count (brep_intersect.cpp).
+[[nodiscard]] SelfIntersectionReport find_self_intersections(const TriangleMesh& mesh,
+                                                             unsigned threads);
 
 }  // namespace detail
 }  // namespace cmbg

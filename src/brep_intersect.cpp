@@ -9,6 +9,12 @@
 // monotone floating-point map, so closed boxes that overlap always share a
 // cell; the grid only affects speed, never the answer.
 //
+// Threads (detail::find_self_intersections): the degeneracy tests, the
+// entry fill, the sort and the pair tests run on contiguous ranges, each
+// writing only its own slots; the grid size comes from a sequential sum and
+// the cell runs are cut at run boundaries, so counts and listed pairs are the
+// same for any thread count.
+//
 // Pair test, exact (orient3d, and orient2d on a coordinate-plane projection
 // for coplanar cases). Corners are shared when their coordinates are equal.
 //   - no shared corner: the closed triangles meet iff an edge of one meets
@@ -22,6 +28,7 @@
 //   - three shared corners: the same triangle twice, which counts.
 #include <algorithm>
 #include <cmath>
+#include <thread>
 
 #include "brep_internal.hpp"
 #include "cmbg/brep.hpp"
@@ -183,6 +190,74 @@ void trim_pairs(std::vector<std::pair<std::uint32_t, std::uint32_t>>& pairs) {
     if (pairs.size() > kReportListed) pairs.resize(kReportListed);
 }
 
+/// One grid entry: a cell key and a triangle in it (sorted by key, then triangle).
+struct Entry {
+    std::uint64_t key;
+    std::uint32_t tri;
+    bool operator<(const Entry& o) const { return key < o.key || (key == o.key && tri < o.tri); }
+};
+
+/// Runs f(lo, hi) over `threads` contiguous ranges of [0, n) (the first on
+/// the calling thread); each call must write only its own range's results.
+template <class F>
+void run_ranges(std::size_t n, unsigned threads, F&& f) {
+    const std::size_t parts = std::max<std::size_t>(1, std::min<std::size_t>(threads, n));
+    if (parts <= 1) {
+        f(std::size_t{0}, n);
+        return;
+    }
+    std::vector<std::thread> pool;
+    for (std::size_t p = 1; p < parts; ++p)
+        pool.emplace_back([&f, n, parts, p] { f(n * p / parts, n * (p + 1) / parts); });
+    f(std::size_t{0}, n / parts);
+    for (std::thread& t : pool) t.join();
+}
+
+/// Sorts v (distinct elements, so the result is unique) with up to
+/// `threads` threads: blocks sorted in parallel, then merged pairwise.
+void parallel_sort(std::vector<Entry>& v, unsigned threads) {
+    const std::size_t parts = std::max<std::size_t>(1, std::min<std::size_t>(threads, v.size() / 4096 + 1));
+    std::vector<std::size_t> at(parts + 1);
+    for (std::size_t p = 0; p <= parts; ++p) at[p] = v.size() * p / parts;
+    run_ranges(parts, static_cast<unsigned>(parts), [&](std::size_t lo, std::size_t hi) {
+        for (std::size_t p = lo; p < hi; ++p) std::sort(v.begin() + at[p], v.begin() + at[p + 1]);
+    });
+    for (std::size_t width = 1; width < parts; width *= 2)
+        for (std::size_t p = 0; p + width < parts; p += 2 * width)
+            std::inplace_merge(v.begin() + at[p], v.begin() + at[p + width],
+                               v.begin() + at[std::min(parts, p + 2 * width)]);
+}
+
+/// Tests every overlapping pair of the cell runs in entries[lo, hi) (which
+/// starts and ends at run boundaries), counting into rep.
+void test_cells(const TriangleMesh& mesh, const Grid& grid, const std::vector<Box3>& boxes,
+                const std::vector<Entry>& entries, std::size_t lo, std::size_t hi,
+                SelfIntersectionReport& rep) {
+    for (std::size_t run = lo; run < hi;) {
+        std::size_t end = run;
+        while (end < hi && entries[end].key == entries[run].key) ++end;
+        for (std::size_t x = run; x < end; ++x) {
+            const Box3& bt = boxes[entries[x].tri];
+            for (std::size_t y = x + 1; y < end; ++y) {
+                const Box3& bu = boxes[entries[y].tri];
+                if (bt.lo.x > bu.hi.x || bu.lo.x > bt.hi.x || bt.lo.y > bu.hi.y ||
+                    bu.lo.y > bt.hi.y || bt.lo.z > bu.hi.z || bu.lo.z > bt.hi.z)
+                    continue;
+                const Point3 low{std::max(bt.lo.x, bu.lo.x), std::max(bt.lo.y, bu.lo.y),
+                                 std::max(bt.lo.z, bu.lo.z)};
+                if (grid.key_of(low) != entries[run].key) continue;  // tested in another cell
+                ++rep.candidate_pairs;
+                const std::uint32_t t = entries[x].tri, u = entries[y].tri;
+                if (!triangles_intersect(mesh, t, u)) continue;
+                ++rep.intersecting_pairs;
+                rep.first_pairs.emplace_back(std::min(t, u), std::max(t, u));
+                if (rep.first_pairs.size() >= kPairBuffer) trim_pairs(rep.first_pairs);
+            }
+        }
+        run = end;
+    }
+}
+
 }  // namespace
 
 bool triangles_intersect(const TriangleMesh& mesh, std::uint32_t t, std::uint32_t u) {
@@ -192,31 +267,47 @@ bool triangles_intersect(const TriangleMesh& mesh, std::uint32_t t, std::uint32_
     return pair_intersects(pt, pu);
 }
 
-SelfIntersectionReport find_self_intersections(const TriangleMesh& mesh) {
+namespace detail {
+
+SelfIntersectionReport find_self_intersections(const TriangleMesh& mesh, unsigned threads) {
     SelfIntersectionReport rep;
     rep.computed = true;
     const std::uint32_t nf = static_cast<std::uint32_t>(mesh.triangles.size());
+    threads = std::max(1u, threads);
 
-    std::vector<std::uint32_t> tris;  // valid, non-degenerate
+    // Boxes of the valid, non-degenerate triangles (the exact degeneracy
+    // test is the costly part: in parallel, each range writing its own
+    // slots); the extent sum stays sequential so the grid, and with it the
+    // candidate count, is the same for any thread count.
     std::vector<Box3> boxes(nf);
+    std::vector<std::uint8_t> usable(nf, 0);
+    run_ranges(nf, threads, [&](std::size_t lo, std::size_t hi) {
+        for (std::size_t t = lo; t < hi; ++t) {
+            bool ok = true;
+            for (std::uint32_t v : mesh.triangles[t]) ok = ok && v < mesh.vertices.size();
+            if (!ok || is_degenerate(mesh, static_cast<std::uint32_t>(t))) continue;
+            Point3 p[3];
+            corners(mesh, static_cast<std::uint32_t>(t), p);
+            Box3& b = boxes[t];
+            b.lo = {std::min({p[0].x, p[1].x, p[2].x}), std::min({p[0].y, p[1].y, p[2].y}),
+                    std::min({p[0].z, p[1].z, p[2].z})};
+            b.hi = {std::max({p[0].x, p[1].x, p[2].x}), std::max({p[0].y, p[1].y, p[2].y}),
+                    std::max({p[0].z, p[1].z, p[2].z})};
+            usable[t] = 1;
+        }
+    });
+    std::vector<std::uint32_t> tris;  // valid, non-degenerate
     Box3 all{{HUGE_VAL, HUGE_VAL, HUGE_VAL}, {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL}};
     double extent_sum = 0.0;
     for (std::uint32_t t = 0; t < nf; ++t) {
-        bool ok = true;
-        for (std::uint32_t v : mesh.triangles[t]) ok = ok && v < mesh.vertices.size();
-        if (!ok || is_degenerate(mesh, t)) continue;
-        Point3 p[3];
-        corners(mesh, t, p);
-        Box3& b = boxes[t];
-        b.lo = {std::min({p[0].x, p[1].x, p[2].x}), std::min({p[0].y, p[1].y, p[2].y}),
-                std::min({p[0].z, p[1].z, p[2].z})};
-        b.hi = {std::max({p[0].x, p[1].x, p[2].x}), std::max({p[0].y, p[1].y, p[2].y}),
-                std::max({p[0].z, p[1].z, p[2].z})};
+        if (!usable[t]) continue;
+        const Box3& b = boxes[t];
         all.lo = {std::min(all.lo.x, b.lo.x), std::min(all.lo.y, b.lo.y), std::min(all.lo.z, b.lo.z)};
         all.hi = {std::max(all.hi.x, b.hi.x), std::max(all.hi.y, b.hi.y), std::max(all.hi.z, b.hi.z)};
         extent_sum += std::max({b.hi.x - b.lo.x, b.hi.y - b.lo.y, b.hi.z - b.lo.z});
         tris.push_back(t);
     }
+    std::vector<std::uint8_t>().swap(usable);
     if (tris.size() < 2) return rep;
 
     Grid grid;
@@ -239,44 +330,56 @@ SelfIntersectionReport find_self_intersections(const TriangleMesh& mesh) {
         grid.inv_cell *= 0.5;
     }
 
-    std::vector<std::pair<std::uint64_t, std::uint32_t>> entries;
-    entries.reserve(static_cast<std::size_t>(total));
-    for (std::uint32_t t : tris) {
-        const Box3& b = boxes[t];
-        const std::int64_t i0 = grid.cell(b.lo.x, grid.origin.x), i1 = grid.cell(b.hi.x, grid.origin.x);
-        const std::int64_t j0 = grid.cell(b.lo.y, grid.origin.y), j1 = grid.cell(b.hi.y, grid.origin.y);
-        const std::int64_t k0 = grid.cell(b.lo.z, grid.origin.z), k1 = grid.cell(b.hi.z, grid.origin.z);
-        for (std::int64_t i = i0; i <= i1; ++i)
-            for (std::int64_t j = j0; j <= j1; ++j)
-                for (std::int64_t k = k0; k <= k1; ++k) entries.emplace_back(grid.key(i, j, k), t);
-    }
-    std::sort(entries.begin(), entries.end());
-
-    for (std::size_t run = 0; run < entries.size();) {
-        std::size_t end = run;
-        while (end < entries.size() && entries[end].first == entries[run].first) ++end;
-        for (std::size_t x = run; x < end; ++x) {
-            const Box3& bt = boxes[entries[x].second];
-            for (std::size_t y = x + 1; y < end; ++y) {
-                const Box3& bu = boxes[entries[y].second];
-                if (bt.lo.x > bu.hi.x || bu.lo.x > bt.hi.x || bt.lo.y > bu.hi.y ||
-                    bu.lo.y > bt.hi.y || bt.lo.z > bu.hi.z || bu.lo.z > bt.hi.z)
-                    continue;
-                const Point3 low{std::max(bt.lo.x, bu.lo.x), std::max(bt.lo.y, bu.lo.y),
-                                 std::max(bt.lo.z, bu.lo.z)};
-                if (grid.key_of(low) != entries[run].first) continue;  // tested in another cell
-                ++rep.candidate_pairs;
-                const std::uint32_t t = entries[x].second, u = entries[y].second;
-                if (!triangles_intersect(mesh, t, u)) continue;
-                ++rep.intersecting_pairs;
-                rep.first_pairs.emplace_back(std::min(t, u), std::max(t, u));
-                if (rep.first_pairs.size() >= kPairBuffer) trim_pairs(rep.first_pairs);
-            }
+    // (cell, triangle) entries, filled by ranges of tris at offsets from a
+    // prefix sum, then sorted: the same array for any thread count.
+    std::vector<std::size_t> first(tris.size() + 1, 0);
+    for (std::size_t i = 0; i < tris.size(); ++i)
+        first[i + 1] = first[i] + static_cast<std::size_t>(cells_of(tris[i]));
+    std::vector<Entry> entries(first.back());
+    run_ranges(tris.size(), threads, [&](std::size_t lo, std::size_t hi) {
+        for (std::size_t x = lo; x < hi; ++x) {
+            const std::uint32_t t = tris[x];
+            const Box3& b = boxes[t];
+            const std::int64_t i0 = grid.cell(b.lo.x, grid.origin.x), i1 = grid.cell(b.hi.x, grid.origin.x);
+            const std::int64_t j0 = grid.cell(b.lo.y, grid.origin.y), j1 = grid.cell(b.hi.y, grid.origin.y);
+            const std::int64_t k0 = grid.cell(b.lo.z, grid.origin.z), k1 = grid.cell(b.hi.z, grid.origin.z);
+            std::size_t w = first[x];
+            for (std::int64_t i = i0; i <= i1; ++i)
+                for (std::int64_t j = j0; j <= j1; ++j)
+                    for (std::int64_t k = k0; k <= k1; ++k) entries[w++] = {grid.key(i, j, k), t};
         }
-        run = end;
+    });
+    std::vector<std::size_t>().swap(first);
+    std::vector<std::uint32_t>().swap(tris);
+    parallel_sort(entries, threads);
+
+    // Runs of one cell, split at run boundaries into one block per thread;
+    // each block counts and keeps its own smallest pairs, merged in order.
+    std::vector<std::size_t> cut(threads + 1, entries.size());
+    cut[0] = 0;
+    for (unsigned b = 1; b < threads; ++b) {
+        std::size_t c = std::max(cut[b - 1], entries.size() * b / threads);
+        while (c > cut[b - 1] && c < entries.size() && entries[c].key == entries[c - 1].key) ++c;
+        cut[b] = c;
+    }
+    std::vector<SelfIntersectionReport> part(threads);
+    run_ranges(threads, threads, [&](std::size_t lo, std::size_t hi) {
+        for (std::size_t b = lo; b < hi; ++b)
+            test_cells(mesh, grid, boxes, entries, cut[b], cut[b + 1], part[b]);
+    });
+    for (const SelfIntersectionReport& p : part) {
+        rep.candidate_pairs += p.candidate_pairs;
+        rep.intersecting_pairs += p.intersecting_pairs;
+        rep.first_pairs.insert(rep.first_pairs.end(), p.first_pairs.begin(), p.first_pairs.end());
     }
     trim_pairs(rep.first_pairs);
     return rep;
+}
+
+}  // namespace detail
+
+SelfIntersectionReport find_self_intersections(const TriangleMesh& mesh) {
+    return detail::find_self_intersections(mesh, 1);
 }
 
 }  // namespace cmbg

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <thread>
 
+#include "brep_internal.hpp"
 #include "reconstruct_internal.hpp"
 
 namespace cmbg {
@@ -308,8 +309,10 @@ Result<Reconstruction> reconstruct(Stack stack, const ReconstructOptions& option
 
     t0 = Clock::now();
     CheckOptions co;
-    co.self_intersections = options.self_intersections;
+    co.self_intersections = false;  // run below on the pipeline's threads, same report
     report.mesh = check(mesh, co);
+    if (options.self_intersections)
+        report.mesh.self_intersections = detail::find_self_intersections(mesh, threads);
     report.seconds_check = since(t0);
     return result;
 }
