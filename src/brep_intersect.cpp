@@ -1,9 +1,9 @@
 // brep_intersect.cpp — exact self-intersection test of a triangle mesh
 // (brep.hpp, find_self_intersections).
 //
-// Candidates: a hashed uniform grid. The cell edge is the mean bounding-box
-// extent of the triangles, so a triangle covers a few cells and a cell holds
-// a few triangles; (cell, triangle) entries are sorted by cell, and every
+// Candidates: a hashed uniform grid. The cell edge is twice the mean
+// bounding-box extent of the triangles, so a triangle covers a few cells and
+// a cell holds a few triangles; (cell, triangle) entries are sorted by cell, and every
 // pair in a cell whose boxes overlap is tested once: in the cell holding the
 // lowest corner of the two boxes' intersection. Cell indices come from one
 // monotone floating-point map, so closed boxes that overlap always share a
@@ -44,6 +44,11 @@ constexpr std::int64_t kCellsPerAxis = std::int64_t{1} << kCellBits;
 /// would cover too many small cells, the cell is doubled until the total
 /// fits (memory stays O(n); crowded cells then cost time instead).
 constexpr double kMaxEntriesPerTriangle = 16.0;
+/// Grid cell edge in mean triangle extents. Any cell size gives the same
+/// pairs (each box-overlapping pair is tested once, in the cell of the
+/// lowest corner of the boxes' intersection); 2 measured fastest on
+/// reconstructed meshes and holds about 3 entries per triangle instead of 8.
+constexpr double kCellPerMeanExtent = 2.0;
 /// Found pairs kept before trimming to the kReportListed smallest.
 constexpr std::size_t kPairBuffer = 1024;
 
@@ -313,7 +318,7 @@ SelfIntersectionReport find_self_intersections(const TriangleMesh& mesh, unsigne
     Grid grid;
     grid.origin = all.lo;
     const double span = std::max({all.hi.x - all.lo.x, all.hi.y - all.lo.y, all.hi.z - all.lo.z});
-    double cell = extent_sum / static_cast<double>(tris.size());
+    double cell = kCellPerMeanExtent * extent_sum / static_cast<double>(tris.size());
     cell = std::max(cell, span / static_cast<double>(kCellsPerAxis - 1));
     grid.inv_cell = cell > 0.0 && std::isfinite(1.0 / cell) ? 1.0 / cell : 1.0;
     auto cells_of = [&](std::uint32_t t) {

@@ -93,39 +93,61 @@ void parallel_for(std::size_t n, unsigned threads, F&& f) {
 
 /// Removes pairs of triangles with the same vertices and opposite
 /// orientations (caps of one region from both sides); returns the pair count.
-std::uint64_t cancel_opposite_pairs(std::vector<Tri>& tris) {
+/// In each group of equal vertex sets the first (by index) "even" triangles
+/// cancel against the first "odd" ones. Keys are bucketed by their smallest
+/// vertex (a counting sort over vertex_count ids, stable, so indices ascend
+/// in a bucket) and each small bucket is sorted: O(n) for mesh-like input.
+std::uint64_t cancel_opposite_pairs(std::vector<Tri>& tris, std::uint32_t vertex_count) {
     struct Key {
-        std::array<std::uint32_t, 3> sorted;
-        bool odd;  ///< orientation relative to the sorted order
+        std::uint64_t rest;   ///< (middle << 32 | largest) of the sorted vertices
+        std::uint32_t odd;    ///< orientation relative to the sorted order
         std::uint32_t index;
     };
-    std::vector<Key> keys(tris.size());
+    std::vector<std::uint32_t> begin(std::size_t{vertex_count} + 1, 0);
+    std::vector<std::uint32_t> smallest(tris.size());
     for (std::uint32_t i = 0; i < tris.size(); ++i) {
-        Tri t = tris[i];
-        // Rotate the smallest index first: orientation is kept; then it is
-        // "even" when the other two ascend.
-        const int m = static_cast<int>(std::min_element(t.begin(), t.end()) - t.begin());
-        std::rotate(t.begin(), t.begin() + m, t.end());
-        keys[i] = {{t[0], std::min(t[1], t[2]), std::max(t[1], t[2])}, t[1] > t[2], i};
+        smallest[i] = *std::min_element(tris[i].begin(), tris[i].end());
+        ++begin[smallest[i] + 1];
     }
-    std::sort(keys.begin(), keys.end(), [](const Key& a, const Key& b) {
-        if (a.sorted != b.sorted) return a.sorted < b.sorted;
+    for (std::size_t v = 0; v < vertex_count; ++v) begin[v + 1] += begin[v];
+    std::vector<Key> keys(tris.size());
+    {
+        std::vector<std::uint32_t> fill(begin.begin(), begin.end() - 1);
+        for (std::uint32_t i = 0; i < tris.size(); ++i) {
+            Tri t = tris[i];
+            // Rotate the smallest index first: orientation is kept; then it is
+            // "even" when the other two ascend.
+            const int m = static_cast<int>(std::min_element(t.begin(), t.end()) - t.begin());
+            std::rotate(t.begin(), t.begin() + m, t.end());
+            const std::uint64_t lo = std::min(t[1], t[2]), hi = std::max(t[1], t[2]);
+            keys[fill[smallest[i]]++] = {(lo << 32) | hi, t[1] > t[2] ? 1u : 0u, i};
+        }
+    }
+    std::vector<std::uint32_t>().swap(smallest);
+    const auto less = [](const Key& a, const Key& b) {
+        if (a.rest != b.rest) return a.rest < b.rest;
         if (a.odd != b.odd) return a.odd < b.odd;
         return a.index < b.index;
-    });
+    };
     std::vector<std::uint8_t> gone(tris.size(), 0);
     std::uint64_t pairs = 0;
-    for (std::size_t i = 0; i < keys.size();) {
-        std::size_t j = i, mid = i;
-        while (j < keys.size() && keys[j].sorted == keys[i].sorted) ++j;
-        while (mid < j && !keys[mid].odd) ++mid;
-        const std::size_t cancel = std::min(mid - i, j - mid);
-        for (std::size_t k = 0; k < cancel; ++k) {
-            gone[keys[i + k].index] = 1;
-            gone[keys[mid + k].index] = 1;
+    for (std::size_t v = 0; v < vertex_count; ++v) {
+        const std::size_t b0 = begin[v], b1 = begin[v + 1];
+        if (b1 - b0 < 2) continue;
+        std::sort(keys.begin() + static_cast<std::ptrdiff_t>(b0),
+                  keys.begin() + static_cast<std::ptrdiff_t>(b1), less);
+        for (std::size_t i = b0; i < b1;) {
+            std::size_t j = i, mid = i;
+            while (j < b1 && keys[j].rest == keys[i].rest) ++j;
+            while (mid < j && !keys[mid].odd) ++mid;
+            const std::size_t cancel = std::min(mid - i, j - mid);
+            for (std::size_t k = 0; k < cancel; ++k) {
+                gone[keys[i + k].index] = 1;
+                gone[keys[mid + k].index] = 1;
+            }
+            pairs += cancel;
+            i = j;
         }
-        pairs += cancel;
-        i = j;
     }
     std::size_t w = 0;
     for (std::size_t i = 0; i < tris.size(); ++i)
@@ -273,7 +295,7 @@ Result<Reconstruction> reconstruct(Stack stack, const ReconstructOptions& option
         tris.insert(tris.end(), s.begin(), s.end());
         std::vector<Tri>().swap(s);
     }
-    report.cancelled_caps = cancel_opposite_pairs(tris);
+    report.cancelled_caps = cancel_opposite_pairs(tris, offset);
     if (tris.empty()) {
         // Every region was capped from both sides and cancelled: no region
         // overlaps one of an adjacent slice (one slice only, or contours no
