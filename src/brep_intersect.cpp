@@ -28,14 +28,16 @@
 //   - three shared corners: the same triangle twice, which counts.
 #include <algorithm>
 #include <cmath>
-#include <thread>
 
 #include "brep_internal.hpp"
+#include "parallel.hpp"
 #include "cmbg/brep.hpp"
 #include "cmbg/predicates.hpp"
 
 namespace cmbg {
 namespace {
+
+using detail::run_ranges;
 
 /// Bits per axis of a packed cell key (3 * 21 = 63 bits).
 constexpr int kCellBits = 21;
@@ -201,22 +203,6 @@ struct Entry {
     std::uint32_t tri;
     bool operator<(const Entry& o) const { return key < o.key || (key == o.key && tri < o.tri); }
 };
-
-/// Runs f(lo, hi) over `threads` contiguous ranges of [0, n) (the first on
-/// the calling thread); each call must write only its own range's results.
-template <class F>
-void run_ranges(std::size_t n, unsigned threads, F&& f) {
-    const std::size_t parts = std::max<std::size_t>(1, std::min<std::size_t>(threads, n));
-    if (parts <= 1) {
-        f(std::size_t{0}, n);
-        return;
-    }
-    std::vector<std::thread> pool;
-    for (std::size_t p = 1; p < parts; ++p)
-        pool.emplace_back([&f, n, parts, p] { f(n * p / parts, n * (p + 1) / parts); });
-    f(std::size_t{0}, n / parts);
-    for (std::thread& t : pool) t.join();
-}
 
 /// Sorts v (distinct elements, so the result is unique) with up to
 /// `threads` threads: blocks sorted in parallel, then merged pairwise.

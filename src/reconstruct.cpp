@@ -3,13 +3,14 @@
 #include "cmbg/reconstruct.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <chrono>
 #include <thread>
 
 #include "brep_internal.hpp"
+#include "parallel.hpp"
 #include "reconstruct_internal.hpp"
+#include "validate_internal.hpp"
 
 namespace cmbg {
 namespace {
@@ -70,25 +71,6 @@ Error prepare_slice(Slice& slice, int index, const ReconstructOptions& options,
     // whole slice's DT is not used again.
     out.conforming.dt = Triangulation{};
     return Error{};
-}
-
-/// Runs f(k) for k in [0, n) on up to `threads` threads; f must write only
-/// to its own k's slot, so the result does not depend on the schedule.
-template <class F>
-void parallel_for(std::size_t n, unsigned threads, F&& f) {
-    if (threads <= 1 || n <= 1) {
-        for (std::size_t k = 0; k < n; ++k) f(k);
-        return;
-    }
-    std::atomic<std::size_t> next{0};
-    auto worker = [&]() {
-        for (std::size_t k; (k = next.fetch_add(1)) < n;) f(k);
-    };
-    std::vector<std::thread> pool;
-    const unsigned extra = static_cast<unsigned>(std::min<std::size_t>(threads, n)) - 1;
-    for (unsigned t = 0; t < extra; ++t) pool.emplace_back(worker);
-    worker();
-    for (std::thread& t : pool) t.join();
 }
 
 /// Removes pairs of triangles with the same vertices and opposite
@@ -182,8 +164,10 @@ Result<Reconstruction> reconstruct(Stack stack, const ReconstructOptions& option
                                       std::to_string(options.threshold));
         return result;
     }
+    const unsigned threads =
+        options.threads ? options.threads : std::max(1u, std::thread::hardware_concurrency());
     auto t0 = Clock::now();
-    ValidationReport validation = normalize_and_validate(stack);
+    ValidationReport validation = detail::normalize_and_validate(stack, threads);
     report.input_repairs = std::move(validation.repairs);
     if (!validation.error.ok()) {
         result.error = validation.error;
@@ -198,8 +182,6 @@ Result<Reconstruction> reconstruct(Stack stack, const ReconstructOptions& option
             for (Slice& sl : stack.slices)
                 report.resampled_points += resample_long_edges(sl, diag * options.max_edge_fraction);
     }
-    const unsigned threads =
-        options.threads ? options.threads : std::max(1u, std::thread::hardware_concurrency());
     const std::size_t n = stack.slices.size();
     report.seconds_prepare = since(t0);
 
@@ -231,7 +213,7 @@ Result<Reconstruction> reconstruct(Stack stack, const ReconstructOptions& option
         const std::size_t sa = step == 0 ? 0 : std::min(n, (step - 1) * chunk);
         const std::size_t sb = step == chunks ? n + 1 : (step == 0 ? 0 : pa);
         const std::size_t slab_tasks = slab_failed ? 0 : sb - sa;
-        parallel_for(slab_tasks + (pb - pa), threads, [&](std::size_t t) {
+        detail::parallel_for(slab_tasks + (pb - pa), threads, [&](std::size_t t) {
             const auto ts = Clock::now();
             if (t < slab_tasks) {  // slabs first: they free memory soonest
                 const std::size_t k = sa + t;

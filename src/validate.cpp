@@ -29,7 +29,9 @@
 #include <string>
 
 #include "cmbg/contour.hpp"
+#include "parallel.hpp"
 #include "sweep.hpp"
+#include "validate_internal.hpp"
 
 namespace cmbg {
 namespace {
@@ -271,13 +273,28 @@ void repair_contour(const Stack& stack, int s, int c, Contour& k, std::vector<Re
 
 }  // namespace
 
-ValidationReport normalize_and_validate(Stack& stack) {
+namespace detail {
+
+ValidationReport normalize_and_validate(Stack& stack, unsigned threads) {
+    // Each slice is repaired and checked on its own (in parallel; a task
+    // touches only its slice's contours, repair list and error slot); then
+    // the repairs are joined and the first problem is taken in slice order,
+    // the z order first at each slice: the sequential definition's result.
+    const std::size_t n = stack.slices.size();
+    std::vector<std::vector<Repair>> repairs(n);
+    std::vector<Error> errors(n);
+    parallel_for(n, threads, [&](std::size_t s) {
+        Slice& slice = stack.slices[s];
+        for (std::size_t c = 0; c < slice.contours.size(); ++c)
+            repair_contour(stack, static_cast<int>(s), static_cast<int>(c), slice.contours[c],
+                           repairs[s]);
+        errors[s] = validate_slice(slice, static_cast<int>(s));
+    });
     ValidationReport report;
-    for (std::size_t s = 0; s < stack.slices.size(); ++s)
-        for (std::size_t c = 0; c < stack.slices[s].contours.size(); ++c)
-            repair_contour(stack, static_cast<int>(s), static_cast<int>(c),
-                           stack.slices[s].contours[c], report.repairs);
-    for (std::size_t s = 0; s < stack.slices.size(); ++s) {
+    for (std::vector<Repair>& r : repairs)
+        report.repairs.insert(report.repairs.end(), std::make_move_iterator(r.begin()),
+                              std::make_move_iterator(r.end()));
+    for (std::size_t s = 0; s < n; ++s) {
         const Slice& slice = stack.slices[s];
         const int si = static_cast<int>(s);
         if (std::isfinite(slice.z) && s > 0 && std::isfinite(stack.slices[s - 1].z) &&
@@ -290,13 +307,19 @@ ValidationReport normalize_and_validate(Stack& stack) {
                                " (z must increase strictly)");
             return report;
         }
-        report.error = validate_slice(slice, si);
+        report.error = errors[s];
         if (!report.error.ok()) {
             report.error.where.file = stack.file;
             return report;
         }
     }
     return report;
+}
+
+}  // namespace detail
+
+ValidationReport normalize_and_validate(Stack& stack) {
+    return detail::normalize_and_validate(stack, 1);
 }
 
 }  // namespace cmbg
