@@ -27,6 +27,7 @@
 // (vertex, fan) order. Step 1's pairing turns into vertex splits at the
 // edge's endpoints here, which separates the edge.
 #include <algorithm>
+#include <utility>
 
 #include "brep_internal.hpp"
 #include "cmbg/brep.hpp"
@@ -108,10 +109,12 @@ bool pair_around_edge(const TriangleMesh& mesh, const HalfedgeMesh& hm, EdgeId e
 
 RepairReport repair_pinches(TriangleMesh& mesh) {
     RepairReport rep;
-    const HalfedgeMesh hm = build_halfedges(mesh);
+    HalfedgeMesh hm = build_halfedges(mesh);
     const std::uint32_t nf = hm.face_count();
 
-    std::vector<std::uint32_t> pair = hm.twin;
+    // The pairing starts from the twins; hm.twin is not read again, so it
+    // is taken over instead of copied.
+    std::vector<std::uint32_t> pair = std::move(hm.twin);
     for (std::uint32_t e = 0; e < hm.edge_count(); ++e) {
         if (hm.edge_valence({e}) <= 2) continue;
         if (pair_around_edge(mesh, hm, {e}, pair)) ++rep.edges_split;
