@@ -238,6 +238,9 @@ Run measure(const std::string& self, const std::string& family, const std::strin
         bench::row("reconstruct", what, n, "seconds, " + t, r->wall, note);
     }
     bench::row("reconstruct", what, n, "cpu seconds, 1 thread", one.cpu);
+    bench::row("reconstruct", what, n, "cpu seconds, 2 threads", two.cpu, "both threads' time");
+    bench::row("reconstruct", what, n, "input vertices per cpu second, 1 thread", n / one.cpu,
+               "load-independent throughput");
     char note[96];
     std::snprintf(note, sizeof note, "peak %.0f MB; minus mesh: %.0f B/vertex", two.rss / 1e6,
                   (two.rss - two.mesh_bytes) / n);
@@ -253,6 +256,12 @@ void growth_rows(const std::string& family, const std::vector<Run>& runs) {
         if (!runs[i - 1].ok || !runs[i].ok) continue;
         bench::row("reconstruct", family, runs[i].n, "growth exponent (wall, 2 threads)",
                    bench::growth(runs[i - 1].n, runs[i - 1].wall, runs[i].n, runs[i].wall),
+                   "vs previous size");
+    }
+    for (std::size_t i = 1; i < runs.size(); ++i) {
+        if (!runs[i - 1].ok || !runs[i].ok) continue;
+        bench::row("reconstruct", family, runs[i].n, "growth exponent (cpu, 2 threads)",
+                   bench::growth(runs[i - 1].n, runs[i - 1].cpu, runs[i].n, runs[i].cpu),
                    "vs previous size");
     }
     if (runs.size() > 2 && runs.front().ok && runs.back().ok)
@@ -272,6 +281,11 @@ int main(int argc, char** argv) {
     const char* max_env = std::getenv("CMBG_BENCH_MAX");
     const double max_n = max_env ? std::atof(max_env) : kDefaultMax;
 
+    double load[1] = {0.0};
+    if (getloadavg(load, 1) == 1)
+        bench::row("reconstruct", "machine", static_cast<double>(sysconf(_SC_NPROCESSORS_ONLN)),
+                   "load average (1 min) at start", load[0],
+                   "n = cores; wall figures need load < cores to mean anything");
     std::vector<Run> syn;
     for (int i = 0; i < 3; ++i) {
         const SyntheticSize& sz = kSizes[i];
