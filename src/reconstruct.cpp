@@ -3,12 +3,14 @@
 #include "cmbg/reconstruct.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <chrono>
 #include <thread>
 
+#include "brep_internal.hpp"
+#include "parallel.hpp"
 #include "reconstruct_internal.hpp"
+#include "validate_internal.hpp"
 
 namespace cmbg {
 namespace {
@@ -65,69 +67,90 @@ Error prepare_slice(Slice& slice, int index, const ReconstructOptions& options,
     Result<ConformingSlice> conf = subdivide_slice(slice, index, co);
     if (!conf.ok()) return conf.error;
     out.conforming = std::move(conf.value);
+    // The slabs triangulate subsets of the slice (triangulate_subset); the
+    // whole slice's DT is not used again.
+    out.conforming.dt = Triangulation{};
     return Error{};
-}
-
-/// Runs f(k) for k in [0, n) on up to `threads` threads; f must write only
-/// to its own k's slot, so the result does not depend on the schedule.
-template <class F>
-void parallel_for(std::size_t n, unsigned threads, F&& f) {
-    if (threads <= 1 || n <= 1) {
-        for (std::size_t k = 0; k < n; ++k) f(k);
-        return;
-    }
-    std::atomic<std::size_t> next{0};
-    auto worker = [&]() {
-        for (std::size_t k; (k = next.fetch_add(1)) < n;) f(k);
-    };
-    std::vector<std::thread> pool;
-    const unsigned extra = static_cast<unsigned>(std::min<std::size_t>(threads, n)) - 1;
-    for (unsigned t = 0; t < extra; ++t) pool.emplace_back(worker);
-    worker();
-    for (std::thread& t : pool) t.join();
 }
 
 /// Removes pairs of triangles with the same vertices and opposite
 /// orientations (caps of one region from both sides); returns the pair count.
-std::uint64_t cancel_opposite_pairs(std::vector<Tri>& tris) {
+/// In each group of equal vertex sets the first (by index) "even" triangles
+/// cancel against the first "odd" ones. Keys are bucketed by their smallest
+/// vertex (a counting sort over vertex_count ids, stable, so indices ascend
+/// in a bucket) and each small bucket is sorted: O(n) for mesh-like input.
+std::uint64_t cancel_opposite_pairs(std::vector<Tri>& tris, std::uint32_t vertex_count) {
     struct Key {
-        std::array<std::uint32_t, 3> sorted;
-        bool odd;  ///< orientation relative to the sorted order
+        std::uint64_t rest;   ///< (middle << 32 | largest) of the sorted vertices
+        std::uint32_t odd;    ///< orientation relative to the sorted order
         std::uint32_t index;
     };
-    std::vector<Key> keys(tris.size());
+    std::vector<std::uint32_t> begin(std::size_t{vertex_count} + 1, 0);
+    std::vector<std::uint32_t> smallest(tris.size());
     for (std::uint32_t i = 0; i < tris.size(); ++i) {
-        Tri t = tris[i];
-        // Rotate the smallest index first: orientation is kept; then it is
-        // "even" when the other two ascend.
-        const int m = static_cast<int>(std::min_element(t.begin(), t.end()) - t.begin());
-        std::rotate(t.begin(), t.begin() + m, t.end());
-        keys[i] = {{t[0], std::min(t[1], t[2]), std::max(t[1], t[2])}, t[1] > t[2], i};
+        smallest[i] = *std::min_element(tris[i].begin(), tris[i].end());
+        ++begin[smallest[i] + 1];
     }
-    std::sort(keys.begin(), keys.end(), [](const Key& a, const Key& b) {
-        if (a.sorted != b.sorted) return a.sorted < b.sorted;
+    for (std::size_t v = 0; v < vertex_count; ++v) begin[v + 1] += begin[v];
+    std::vector<Key> keys(tris.size());
+    {
+        std::vector<std::uint32_t> fill(begin.begin(), begin.end() - 1);
+        for (std::uint32_t i = 0; i < tris.size(); ++i) {
+            Tri t = tris[i];
+            // Rotate the smallest index first: orientation is kept; then it is
+            // "even" when the other two ascend.
+            const int m = static_cast<int>(std::min_element(t.begin(), t.end()) - t.begin());
+            std::rotate(t.begin(), t.begin() + m, t.end());
+            const std::uint64_t lo = std::min(t[1], t[2]), hi = std::max(t[1], t[2]);
+            keys[fill[smallest[i]]++] = {(lo << 32) | hi, t[1] > t[2] ? 1u : 0u, i};
+        }
+    }
+    std::vector<std::uint32_t>().swap(smallest);
+    const auto less = [](const Key& a, const Key& b) {
+        if (a.rest != b.rest) return a.rest < b.rest;
         if (a.odd != b.odd) return a.odd < b.odd;
         return a.index < b.index;
-    });
+    };
     std::vector<std::uint8_t> gone(tris.size(), 0);
     std::uint64_t pairs = 0;
-    for (std::size_t i = 0; i < keys.size();) {
-        std::size_t j = i, mid = i;
-        while (j < keys.size() && keys[j].sorted == keys[i].sorted) ++j;
-        while (mid < j && !keys[mid].odd) ++mid;
-        const std::size_t cancel = std::min(mid - i, j - mid);
-        for (std::size_t k = 0; k < cancel; ++k) {
-            gone[keys[i + k].index] = 1;
-            gone[keys[mid + k].index] = 1;
+    for (std::size_t v = 0; v < vertex_count; ++v) {
+        const std::size_t b0 = begin[v], b1 = begin[v + 1];
+        if (b1 - b0 < 2) continue;
+        std::sort(keys.begin() + static_cast<std::ptrdiff_t>(b0),
+                  keys.begin() + static_cast<std::ptrdiff_t>(b1), less);
+        for (std::size_t i = b0; i < b1;) {
+            std::size_t j = i, mid = i;
+            while (j < b1 && keys[j].rest == keys[i].rest) ++j;
+            while (mid < j && !keys[mid].odd) ++mid;
+            const std::size_t cancel = std::min(mid - i, j - mid);
+            for (std::size_t k = 0; k < cancel; ++k) {
+                gone[keys[i + k].index] = 1;
+                gone[keys[mid + k].index] = 1;
+            }
+            pairs += cancel;
+            i = j;
         }
-        pairs += cancel;
-        i = j;
     }
     std::size_t w = 0;
     for (std::size_t i = 0; i < tris.size(); ++i)
         if (!gone[i]) tris[w++] = tris[i];
     tris.resize(w);
     return pairs;
+}
+
+/// How many slices each chunk of the stream holds, per thread: a step runs
+/// the slabs of one chunk while the next chunk is prepared, so about
+/// 2 * kChunkPerThread * threads + 1 prepared slices are alive at once;
+/// more per chunk means fewer barriers (idle threads) but more memory.
+constexpr std::size_t kChunkPerThread = 6;
+
+/// Frees what a slice's two slabs needed, keeping only its subdivided
+/// points for the assembly; the input contours go too (polygons hold copies
+/// and nothing downstream reads them).
+void drop_slice(detail::PreparedSlice& s, Slice& input, std::vector<Point2>& keep) {
+    keep = std::move(s.conforming.sub.points);
+    s = detail::PreparedSlice{};
+    std::vector<Contour>().swap(input.contours);
 }
 
 }  // namespace
@@ -141,8 +164,10 @@ Result<Reconstruction> reconstruct(Stack stack, const ReconstructOptions& option
                                       std::to_string(options.threshold));
         return result;
     }
+    const unsigned threads =
+        options.threads ? options.threads : std::max(1u, std::thread::hardware_concurrency());
     auto t0 = Clock::now();
-    ValidationReport validation = normalize_and_validate(stack);
+    ValidationReport validation = detail::normalize_and_validate(stack, threads);
     report.input_repairs = std::move(validation.repairs);
     if (!validation.error.ok()) {
         result.error = validation.error;
@@ -157,49 +182,93 @@ Result<Reconstruction> reconstruct(Stack stack, const ReconstructOptions& option
             for (Slice& sl : stack.slices)
                 report.resampled_points += resample_long_edges(sl, diag * options.max_edge_fraction);
     }
-    const unsigned threads =
-        options.threads ? options.threads : std::max(1u, std::thread::hardware_concurrency());
     const std::size_t n = stack.slices.size();
-    std::vector<detail::PreparedSlice> slices(n);
-    std::vector<std::vector<Repair>> slice_repairs(n);
-    std::vector<Error> slice_errors(n);
-    parallel_for(n, threads, [&](std::size_t i) {
-        slice_errors[i] = prepare_slice(stack.slices[i], static_cast<int>(i), options,
-                                        slice_repairs[i], slices[i]);
-    });
-    std::uint32_t offset = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-        if (!slice_errors[i].ok()) {
-            result.error = slice_errors[i];
-            if (result.error.where.file.empty()) result.error.where.file = stack.file;
-            return result;
-        }
-        report.input_repairs.insert(report.input_repairs.end(), slice_repairs[i].begin(),
-                                    slice_repairs[i].end());
-        report.conform.push_back(slices[i].conforming.stats);
-        slices[i].mesh_offset = offset;
-        offset += static_cast<std::uint32_t>(slices[i].conforming.sub.points.size());
-    }
     report.seconds_prepare = since(t0);
 
-    // Slabs k = 0 .. n: slab k lies between slice k - 1 and slice k (virtual
-    // empty slices at both ends give the end caps).
+    // The stream. Slab k = 0 .. n lies between slice k - 1 and slice k
+    // (virtual empty slices at both ends give the end caps); slice i is
+    // needed only by slabs i and i + 1. The slices are cut into chunks
+    // [a, b); step s prepares chunk s while it runs the slabs k in [a, b) of
+    // chunk s - 1 (and slab n after the last), one parallel_for over both
+    // kinds of task; then slices no later slab needs are dropped. Every
+    // task writes only its own slot, and errors and repairs are taken in
+    // slice order, so the result is the same for any thread count and the
+    // same as preparing everything first: the first slice error wins over
+    // any slab error, then the first slab error.
     t0 = Clock::now();
+    const std::size_t chunk = std::max<std::size_t>(1, kChunkPerThread * threads);
+    const std::size_t chunks = (n + chunk - 1) / chunk;
+    std::vector<detail::PreparedSlice> slices(n);
+    std::vector<std::vector<Point2>> points(n);  // subdivided points of dropped slices
+    std::vector<std::vector<Repair>> slice_repairs(n);
+    std::vector<Error> slice_errors(n);
     report.slabs.assign(n + 1, SlabReport{});
     std::vector<std::vector<Tri>> slab_tris(n + 1);
     std::vector<Error> slab_errors(n + 1);
-    parallel_for(n + 1, threads, [&](std::size_t k) {
-        const detail::PreparedSlice* lo = k > 0 ? &slices[k - 1] : nullptr;
-        const detail::PreparedSlice* hi = k < n ? &slices[k] : nullptr;
-        slab_errors[k] = detail::run_slab(lo, hi, static_cast<int>(k) - 1, options,
-                                          report.slabs[k], slab_tris[k]);
-    });
+    std::vector<double> task_seconds(n + n + 1, 0.0);  // prepare i, then slab k at n + k
+    bool slab_failed = false;
+    std::uint32_t offset = 0;
+    for (std::size_t step = 0; step <= chunks; ++step) {
+        const std::size_t pa = std::min(n, step * chunk), pb = std::min(n, pa + chunk);
+        const std::size_t sa = step == 0 ? 0 : std::min(n, (step - 1) * chunk);
+        const std::size_t sb = step == chunks ? n + 1 : (step == 0 ? 0 : pa);
+        const std::size_t slab_tasks = slab_failed ? 0 : sb - sa;
+        detail::parallel_for(slab_tasks + (pb - pa), threads, [&](std::size_t t) {
+            const auto ts = Clock::now();
+            if (t < slab_tasks) {  // slabs first: they free memory soonest
+                const std::size_t k = sa + t;
+                const detail::PreparedSlice* lo = k > 0 ? &slices[k - 1] : nullptr;
+                const detail::PreparedSlice* hi = k < n ? &slices[k] : nullptr;
+                slab_errors[k] = detail::run_slab(lo, hi, static_cast<int>(k) - 1, options,
+                                                  report.slabs[k], slab_tris[k]);
+                task_seconds[n + k] = since(ts);
+                return;
+            }
+            const std::size_t i = pa + (t - slab_tasks);
+            slice_errors[i] = prepare_slice(stack.slices[i], static_cast<int>(i), options,
+                                            slice_repairs[i], slices[i]);
+            task_seconds[i] = since(ts);
+        });
+        for (std::size_t k = sa; k < sa + slab_tasks && !slab_failed; ++k)
+            slab_failed = !slab_errors[k].ok();
+        for (std::size_t i = pa; i < pb; ++i) {
+            if (!slice_errors[i].ok()) {
+                result.error = slice_errors[i];
+                if (result.error.where.file.empty()) result.error.where.file = stack.file;
+                return result;
+            }
+            report.input_repairs.insert(report.input_repairs.end(), slice_repairs[i].begin(),
+                                        slice_repairs[i].end());
+            std::vector<Repair>().swap(slice_repairs[i]);
+            report.conform.push_back(slices[i].conforming.stats);
+            slices[i].mesh_offset = offset;
+            offset += static_cast<std::uint32_t>(slices[i].conforming.sub.points.size());
+        }
+        // Slabs up to sb - 1 are done: slices below sb - 1 are not needed
+        // again (slice sb - 1 still is, by slab sb), nor any once a slab failed.
+        const std::size_t done = slab_failed ? pb : (sb == 0 ? 0 : sb - 1);
+        for (std::size_t i = sa == 0 ? 0 : sa - 1; i < std::min(done, n); ++i)
+            if (points[i].empty())
+                drop_slice(slices[i], stack.slices[i], points[i]);
+    }
     for (const Error& e : slab_errors)
         if (!e.ok()) {
             result.error = e;
             return result;
         }
-    report.seconds_slabs = since(t0);
+    // Prepare and slab tasks overlap: the stream's wall time is split
+    // between them in proportion to their summed task times.
+    {
+        const double wall = since(t0);
+        double prep = 0.0, all = 0.0;
+        for (std::size_t i = 0; i < task_seconds.size(); ++i) {
+            all += task_seconds[i];
+            if (i < n) prep += task_seconds[i];
+        }
+        const double share = all > 0.0 ? prep / all : 0.0;
+        report.seconds_prepare += wall * share;
+        report.seconds_slabs = wall * (1.0 - share);
+    }
 
     // Assemble: global vertices, all triangles in slab order.
     t0 = Clock::now();
@@ -208,7 +277,7 @@ Result<Reconstruction> reconstruct(Stack stack, const ReconstructOptions& option
         tris.insert(tris.end(), s.begin(), s.end());
         std::vector<Tri>().swap(s);
     }
-    report.cancelled_caps = cancel_opposite_pairs(tris);
+    report.cancelled_caps = cancel_opposite_pairs(tris, offset);
     if (tris.empty()) {
         // Every region was capped from both sides and cancelled: no region
         // overlaps one of an adjacent slice (one slice only, or contours no
@@ -224,24 +293,30 @@ Result<Reconstruction> reconstruct(Stack stack, const ReconstructOptions& option
     for (const Tri& t : tris)
         for (std::uint32_t v : t) new_id[v] = 0;
     TriangleMesh& mesh = result.value.mesh;
+    std::uint32_t first = 0;  // mesh id of slice i's vertex 0
     for (std::size_t i = 0; i < n; ++i) {
-        const SubdividedSlice& sub = slices[i].conforming.sub;
-        for (std::uint32_t v = 0; v < sub.points.size(); ++v) {
-            const std::uint32_t g = slices[i].mesh_offset + v;
+        const std::vector<Point2>& pts = points[i];
+        for (std::uint32_t v = 0; v < pts.size(); ++v) {
+            const std::uint32_t g = first + v;
             if (new_id[g] == kNone) continue;
             new_id[g] = static_cast<std::uint32_t>(mesh.vertices.size());
-            mesh.vertices.push_back({sub.points[v].x, sub.points[v].y, stack.slices[i].z});
+            mesh.vertices.push_back({pts[v].x, pts[v].y, stack.slices[i].z});
         }
+        first += static_cast<std::uint32_t>(pts.size());
+        std::vector<Point2>().swap(points[i]);
     }
-    mesh.triangles.reserve(tris.size());
-    for (const Tri& t : tris) mesh.triangles.push_back({new_id[t[0]], new_id[t[1]], new_id[t[2]]});
+    for (Tri& t : tris) t = {new_id[t[0]], new_id[t[1]], new_id[t[2]]};
+    std::vector<std::uint32_t>().swap(new_id);
+    mesh.triangles = std::move(tris);
     if (options.repair_pinches) report.pinch_repairs = repair_pinches(mesh);
     report.seconds_assemble = since(t0);
 
     t0 = Clock::now();
     CheckOptions co;
-    co.self_intersections = options.self_intersections;
+    co.self_intersections = false;  // run below on the pipeline's threads, same report
     report.mesh = check(mesh, co);
+    if (options.self_intersections)
+        report.mesh.self_intersections = detail::find_self_intersections(mesh, threads);
     report.seconds_check = since(t0);
     return result;
 }
