@@ -117,77 +117,10 @@ Error walk_plane(const std::vector<std::array<double, 3>>& pts, const HalfedgeMe
     return {};
 }
 
-}  // namespace
-
-std::vector<double> slice_heights(double lo, double hi, const SliceOptions& options) {
-    std::vector<double> hs;
-    const int n = options.count;
-    const double extent = hi - lo;
-    if (options.mid) {
-        for (int k = 0; k + 1 < n; ++k) hs.push_back(lo + (k + 1) * extent / n);
-    } else {
-        constexpr double kHalf = 0.5;
-        for (int k = 0; k < n; ++k) hs.push_back(lo + (k + kHalf) * extent / n);
-    }
-    return hs;
-}
-
-Result<Stack> slice_mesh(const TriangleMesh& mesh, const SliceOptions& options) {
+/// Phases (2) and (3) at the nudged, strictly increasing heights hs.
+Result<Stack> cut_at(const TriangleMesh& mesh, const std::vector<std::array<double, 3>>& pts,
+                     const std::vector<double>& hs) {
     Result<Stack> result;
-    const int min_count = options.mid ? 2 : 1;
-    if (options.count < min_count || options.count > kMaxSliceCount) {
-        result.error = make_error(ErrorCode::InvalidArgument, {},
-                                  "slice count " + std::to_string(options.count) +
-                                      " outside [" + std::to_string(min_count) + ", " +
-                                      std::to_string(kMaxSliceCount) + "]");
-        return result;
-    }
-    if (mesh.vertices.empty() || mesh.triangles.empty()) {
-        result.error = make_error(ErrorCode::InvalidArgument, {}, "empty mesh");
-        return result;
-    }
-    // (1) mapped coordinates, extent, nudged heights.
-    std::vector<std::array<double, 3>> pts(mesh.vertices.size());
-    std::vector<double> sorted(mesh.vertices.size());
-    for (std::size_t v = 0; v < pts.size(); ++v) {
-        pts[v] = mapped(mesh.vertices[v], options.axis);
-        for (double x : pts[v])
-            if (!std::isfinite(x)) {
-                Location where;
-                where.vertex = static_cast<int>(v);
-                result.error =
-                    make_error(ErrorCode::NonFinite, where, "mesh vertex coordinate not finite");
-                return result;
-            }
-        sorted[v] = pts[v][2];
-    }
-    for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
-        for (std::uint32_t v : mesh.triangles[t])
-            if (v >= pts.size()) {
-                result.error = make_error(ErrorCode::InvalidArgument, {},
-                                          "triangle " + std::to_string(t) +
-                                              " has an out-of-range vertex index");
-                return result;
-            }
-    std::sort(sorted.begin(), sorted.end());
-    sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
-    const double lo = sorted.front(), hi = sorted.back();
-    if (!(lo < hi)) {
-        result.error = make_error(ErrorCode::InvalidArgument, {},
-                                  "mesh has no extent along the slicing axis");
-        return result;
-    }
-    std::vector<double> hs = slice_heights(lo, hi, options);
-    for (std::size_t k = 0; k < hs.size(); ++k) {
-        hs[k] = nudge(hs[k], sorted);
-        if (k > 0 && !(hs[k - 1] < hs[k])) {
-            result.error = make_error(ErrorCode::InvalidArgument, {},
-                                      "too many slices for the mesh's extent: planes " +
-                                          std::to_string(k - 1) + " and " + std::to_string(k) +
-                                          " coincide");
-            return result;
-        }
-    }
     // (2) (plane, face) pairs: planes strictly inside each face's range.
     const HalfedgeMesh hm = build_halfedges(mesh);
     std::vector<std::pair<std::uint32_t, std::uint32_t>> crossings;
@@ -233,6 +166,115 @@ Result<Stack> slice_mesh(const TriangleMesh& mesh, const SliceOptions& options) 
         i = j;
     }
     return result;
+}
+
+/// Phase (1) without the heights: mapped coordinates and their sorted distinct
+/// axis values; an error for an empty mesh, a non-finite coordinate, an
+/// out-of-range index or a mesh without extent along the axis.
+Error prepare(const TriangleMesh& mesh, SliceAxis axis, std::vector<std::array<double, 3>>& pts,
+              std::vector<double>& sorted) {
+    if (mesh.vertices.empty() || mesh.triangles.empty())
+        return make_error(ErrorCode::InvalidArgument, {}, "empty mesh");
+    pts.resize(mesh.vertices.size());
+    sorted.resize(mesh.vertices.size());
+    for (std::size_t v = 0; v < pts.size(); ++v) {
+        pts[v] = mapped(mesh.vertices[v], axis);
+        for (double x : pts[v])
+            if (!std::isfinite(x)) {
+                Location where;
+                where.vertex = static_cast<int>(v);
+                return make_error(ErrorCode::NonFinite, where, "mesh vertex coordinate not finite");
+            }
+        sorted[v] = pts[v][2];
+    }
+    for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+        for (std::uint32_t v : mesh.triangles[t])
+            if (v >= pts.size())
+                return make_error(ErrorCode::InvalidArgument, {},
+                                  "triangle " + std::to_string(t) +
+                                      " has an out-of-range vertex index");
+    std::sort(sorted.begin(), sorted.end());
+    sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
+    if (!(sorted.front() < sorted.back()))
+        return make_error(ErrorCode::InvalidArgument, {},
+                          "mesh has no extent along the slicing axis");
+    return {};
+}
+
+/// Nudges every height off the vertex values; an error when two coincide.
+Error nudge_all(std::vector<double>& hs, const std::vector<double>& sorted) {
+    for (std::size_t k = 0; k < hs.size(); ++k) {
+        hs[k] = nudge(hs[k], sorted);
+        if (k > 0 && !(hs[k - 1] < hs[k]))
+            return make_error(ErrorCode::InvalidArgument, {},
+                              "too many slices for the mesh's extent: planes " +
+                                  std::to_string(k - 1) + " and " + std::to_string(k) +
+                                  " coincide");
+    }
+    return {};
+}
+
+}  // namespace
+
+std::vector<double> slice_heights(double lo, double hi, const SliceOptions& options) {
+    std::vector<double> hs;
+    const int n = options.count;
+    const double extent = hi - lo;
+    if (options.mid) {
+        for (int k = 0; k + 1 < n; ++k) hs.push_back(lo + (k + 1) * extent / n);
+    } else {
+        constexpr double kHalf = 0.5;
+        for (int k = 0; k < n; ++k) hs.push_back(lo + (k + kHalf) * extent / n);
+    }
+    return hs;
+}
+
+Result<Stack> slice_mesh(const TriangleMesh& mesh, const SliceOptions& options) {
+    Result<Stack> result;
+    const int min_count = options.mid ? 2 : 1;
+    if (options.count < min_count || options.count > kMaxSliceCount) {
+        result.error = make_error(ErrorCode::InvalidArgument, {},
+                                  "slice count " + std::to_string(options.count) +
+                                      " outside [" + std::to_string(min_count) + ", " +
+                                      std::to_string(kMaxSliceCount) + "]");
+        return result;
+    }
+    // (1) mapped coordinates, extent, nudged heights.
+    std::vector<std::array<double, 3>> pts;
+    std::vector<double> sorted;
+    result.error = prepare(mesh, options.axis, pts, sorted);
+    if (!result.error.ok()) return result;
+    std::vector<double> hs = slice_heights(sorted.front(), sorted.back(), options);
+    result.error = nudge_all(hs, sorted);
+    if (!result.error.ok()) return result;
+    return cut_at(mesh, pts, hs);
+}
+
+Result<Stack> slice_mesh_at(const TriangleMesh& mesh, const std::vector<double>& heights,
+                            SliceAxis axis) {
+    Result<Stack> result;
+    if (heights.empty() || heights.size() > static_cast<std::size_t>(kMaxSliceCount)) {
+        result.error = make_error(ErrorCode::InvalidArgument, {},
+                                  "plane count " + std::to_string(heights.size()) +
+                                      " outside [1, " + std::to_string(kMaxSliceCount) + "]");
+        return result;
+    }
+    for (std::size_t k = 0; k < heights.size(); ++k)
+        if (!std::isfinite(heights[k]) || (k > 0 && !(heights[k - 1] < heights[k]))) {
+            Location where;
+            where.slice = static_cast<int>(k);
+            result.error = make_error(ErrorCode::InvalidArgument, where,
+                                      "plane heights must be finite and strictly increasing");
+            return result;
+        }
+    std::vector<std::array<double, 3>> pts;
+    std::vector<double> sorted;
+    result.error = prepare(mesh, axis, pts, sorted);
+    if (!result.error.ok()) return result;
+    std::vector<double> hs = heights;
+    result.error = nudge_all(hs, sorted);
+    if (!result.error.ok()) return result;
+    return cut_at(mesh, pts, hs);
 }
 
 std::string check_sliced(const Stack& stack) {

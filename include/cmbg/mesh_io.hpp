@@ -71,4 +71,14 @@ struct MeshWriteOptions {
 /// Reads a mesh file in the format of its extension.
 [[nodiscard]] Result<TriangleMesh> read_mesh_file(const std::string& path);
 
+/// Merges vertices of exactly equal coordinates (-0 == +0) into the
+/// lowest-indexed one; survivors keep their order, triangles are renumbered
+/// (out-of-range indices are left as they are). Returns how many vertices
+/// were removed. The indexed readers (OBJ, OFF, PLY) keep the file's
+/// vertices as they are, because coincident copies can be meaningful (the
+/// pipeline's own output splits pinched vertices into copies at the same
+/// point); call this for meshes from other tools (`cmbg compare` does it
+/// for the truth mesh). O(V log V + F).
+[[nodiscard]] std::uint32_t merge_coincident_vertices(TriangleMesh& mesh);
+
 }  // namespace cmbg

@@ -66,6 +66,13 @@ struct SliceOptions {
 /// naming the plane (slice index) and the edge.
 [[nodiscard]] Result<Stack> slice_mesh(const TriangleMesh& mesh, const SliceOptions& options);
 
+/// Cuts a closed mesh at the given plane heights along axis (finite,
+/// strictly increasing; each nudged off the vertices as above), e.g. another
+/// mesh's mid-planes (compare.hpp). Same errors as slice_mesh; InvalidArgument
+/// (naming the slice) for heights that are not finite or not increasing.
+[[nodiscard]] Result<Stack> slice_mesh_at(const TriangleMesh& mesh,
+                                          const std::vector<double>& heights, SliceAxis axis);
+
 /// The stack's invariant: "" or the first violation — z strictly
 /// increasing, every contour with at least 3 vertices, finite coordinates.
 [[nodiscard]] std::string check_sliced(const Stack& stack);

@@ -39,6 +39,7 @@ int cmd_check(Args& args);
 int cmd_groups(Args& args);
 int cmd_render(Args& args);
 int cmd_slice(Args& args);
+int cmd_compare(Args& args);
 
 /// The result failed the B-Rep check (the mesh is still written).
 inline constexpr int kExitInvalidResult = 3;
