@@ -1,0 +1,144 @@
+// Fidelity regressions on the real fixtures (fixtures/real/, CGAL's CC0
+// meshes; see fixtures/README.md): the committed stacks reconstructed by
+// contour-map-BG and compared with the source mesh at the committed
+// mid-planes. The floors are the values measured on 2026-12-13 (stated in
+// each case, from `build/bench/bench_fidelity --table`, 20000 samples; the
+// tests use fewer samples, so the distances get a margin) minus a small
+// margin; direct BG's figures are printed, not asserted. Run from the
+// repository root (make test).
+#include <doctest/doctest.h>
+
+#include <cstdio>
+#include <string>
+
+#include "cmbg/compare.hpp"
+#include "cmbg/io.hpp"
+#include "cmbg/mesh_io.hpp"
+#include "cmbg/reconstruct.hpp"
+
+using namespace cmbg;
+
+namespace {
+
+constexpr std::uint32_t kTestSamples = 4000;
+
+struct Fidelity {
+    ComparisonReport report;
+    bool valid_solid = false;
+};
+
+/// Reconstructs fixtures/real/<stack>.cnt and compares it with <mesh>.off at <stack>_mid.cnt.
+Fidelity run(const std::string& mesh, const std::string& stack, Method method,
+             double threshold = kDefaultMappingThreshold) {
+    const std::string dir = "fixtures/real/";
+    const Result<TriangleMesh> truth = read_mesh_file(dir + mesh + ".off");
+    const Result<Stack> s = read_cnt_file(dir + stack + ".cnt");
+    const Result<Stack> mid = read_cnt_file(dir + stack + "_mid.cnt");
+    REQUIRE_MESSAGE(truth.ok(), truth.error.to_string());
+    REQUIRE_MESSAGE(s.ok(), s.error.to_string());
+    REQUIRE_MESSAGE(mid.ok(), mid.error.to_string());
+    ReconstructOptions ro;
+    ro.threads = 1;
+    ro.method = method;
+    ro.threshold = threshold;
+    const Result<Reconstruction> r = reconstruct(s.value, ro);
+    REQUIRE_MESSAGE(r.ok(), r.error.to_string());
+    CompareOptions co;
+    co.samples = kTestSamples;
+    const Result<ComparisonReport> c = compare(r.value.mesh, truth.value, mid.value, co);
+    REQUIRE_MESSAGE(c.ok(), c.error.to_string());
+    CHECK(check(c.value) == "");
+    Fidelity f;
+    f.report = c.value;
+    f.valid_solid = r.value.report.mesh.is_valid_solid();
+    return f;
+}
+
+/// The figures of one run as one line.
+std::string line(const char* what, const ComparisonReport& r) {
+    char buf[256];
+    std::snprintf(buf, sizeof buf,
+                  "%s: topology %u/%zu, mean IoU %.4f, Hausdorff/diag %.4f, mean/diag %.5f, "
+                  "volume ratio %.4f, genus %d (truth %d), %u component(s), closed %d",
+                  what, r.topology_matches, r.planes.size(), r.mean_iou, r.hausdorff,
+                  r.mean_distance, r.volume_ratio, r.recon.genus, r.truth.genus,
+                  r.recon.components, r.recon.closed_manifold ? 1 : 0);
+    return buf;
+}
+
+}  // namespace
+
+TEST_SUITE("compare") {
+
+TEST_CASE("real: pipe at N = 20, cmbg keeps the genus and the sections") {
+    // Measured: 19/19 planes, mean IoU 0.9780, Hausdorff/diag 0.0117, volume ratio 0.9887.
+    const Fidelity f = run("pipe", "pipe_z20", Method::ContourMapBG);
+    const ComparisonReport& r = f.report;
+    CHECK(f.valid_solid);
+    CHECK(r.recon.closed_manifold);
+    CHECK(r.recon.components == 1);
+    CHECK(r.recon.genus == r.truth.genus);
+    CHECK(r.truth.genus == 1);
+    CHECK(r.topology_matches == 19);
+    CHECK(r.mean_iou > 0.975);
+    CHECK(r.hausdorff < 0.015);
+    CHECK(r.volume_ratio > 0.98);
+    CHECK(r.volume_ratio < 1.01);
+    MESSAGE(line("pipe N=20 direct BG", run("pipe", "pipe_z20", Method::DirectBG).report));
+}
+
+TEST_CASE("real: eight at N = 40, cmbg keeps genus 2") {
+    // Measured: 37/39 planes (the two mid-planes where a handle's hole opens
+    // between the slices), mean IoU 0.9808, Hausdorff/diag 0.0224, volume ratio 0.9978.
+    const Fidelity f = run("eight", "eight_z40", Method::ContourMapBG);
+    const ComparisonReport& r = f.report;
+    CHECK(f.valid_solid);
+    CHECK(r.recon.components == 1);
+    CHECK(r.truth.genus == 2);
+    CHECK(r.recon.genus == 2);
+    CHECK(r.topology_matches >= 37);
+    CHECK(r.mean_iou > 0.977);
+    CHECK(r.hausdorff < 0.027);
+    CHECK(r.volume_ratio > 0.99);
+    CHECK(r.volume_ratio < 1.01);
+    MESSAGE(line("eight N=40 direct BG", run("eight", "eight_z40", Method::DirectBG).report));
+}
+
+TEST_CASE("real: femur at N = 20, cmbg gives a valid solid close to the bone") {
+    // Measured: 14/19 planes, mean IoU 0.9420, Hausdorff/diag 0.0499, volume
+    // ratio 0.9423; genus 0 against the truth's 2 (the femur's two tunnels are
+    // thinner than the slice spacing of 1/20 of its length: not resolved).
+    const Fidelity f = run("femur", "femur_z20", Method::ContourMapBG);
+    const ComparisonReport& r = f.report;
+    CHECK(f.valid_solid);
+    CHECK(r.recon.closed_manifold);
+    CHECK(r.truth.genus == 2);
+    CHECK(r.topology_matches >= 13);
+    CHECK(r.mean_iou > 0.935);
+    CHECK(r.hausdorff < 0.06);
+    CHECK(r.volume_ratio > 0.93);
+    CHECK(r.volume_ratio < 1.0);
+    MESSAGE(line("femur N=20 cmbg", r));
+    MESSAGE(line("femur N=20 direct BG", run("femur", "femur_z20", Method::DirectBG).report));
+}
+
+TEST_CASE("real: anchor at N = 40 with threshold 0.1 gets genus 4 in one piece") {
+    // Measured at threshold 0.1: 33/39 planes, mean IoU 0.9623, genus 4, one
+    // component. At the default 0.2 the mapping does not relate the shank to
+    // the crown (overlap ratio 0.131, docs/FIDELITY.md): 5 components, genus 2.
+    const Fidelity f = run("anchor", "anchor_z40", Method::ContourMapBG, 0.1);
+    const ComparisonReport& r = f.report;
+    CHECK(f.valid_solid);
+    CHECK(r.truth.genus == 4);
+    CHECK(r.recon.genus == 4);
+    CHECK(r.recon.components == 1);
+    CHECK(r.topology_matches >= 32);
+    CHECK(r.mean_iou > 0.955);
+    CHECK(r.volume_ratio > 0.99);
+    CHECK(r.volume_ratio < 1.02);
+    MESSAGE(line("anchor N=40 cmbg, threshold 0.2",
+                 run("anchor", "anchor_z40", Method::ContourMapBG).report));
+    MESSAGE(line("anchor N=40 direct BG", run("anchor", "anchor_z40", Method::DirectBG).report));
+}
+
+}  // TEST_SUITE
