@@ -16,6 +16,11 @@
 namespace cmbg {
 namespace {
 
+/// Relative slack of the report checker's area comparison (areas are rounded sums).
+constexpr double kAreaSlack = 1e-9;
+/// Tolerance of the checker's recomputed mean IoU (a sum of rounded fractions).
+constexpr double kMeanSlack = 1e-12;
+
 /// An error for an empty mesh, a non-finite coordinate or an out-of-range index.
 Error check_mesh(const TriangleMesh& m, const char* which) {
     const std::string w = which;
@@ -227,14 +232,14 @@ std::string check(const ComparisonReport& r) {
         if (p.topology_match && p.truth_contours != p.recon_contours)
             return at + "topology match with different contour counts";
         if (p.topology_match && !p.problem.empty()) return at + "topology match with a problem";
-        if (p.intersection_area > std::min(p.truth_area, p.recon_area) * (1 + 1e-9) + 1e-300)
+        if (p.intersection_area > std::min(p.truth_area, p.recon_area) * (1 + kAreaSlack))
             return at + "intersection larger than a region";
         matches += p.topology_match ? 1 : 0;
         sum += p.iou;
     }
     if (matches != r.topology_matches) return "topology match count disagrees with the planes";
     if (!r.planes.empty() &&
-        std::fabs(sum / static_cast<double>(r.planes.size()) - r.mean_iou) > 1e-12)
+        std::fabs(sum / static_cast<double>(r.planes.size()) - r.mean_iou) > kMeanSlack)
         return "mean IoU disagrees with the planes";
     for (double x : {r.hausdorff, r.mean_distance, r.recon_to_truth_max, r.truth_to_recon_max})
         if (!(x >= 0) || !std::isfinite(x)) return "a distance is negative or not finite";

@@ -8,7 +8,9 @@
 // (never all pairs of edges: the clipper only sees pairs whose boxes meet),
 // Area(D(t) ∩ D(r)) through the clipper's intersect(); (3) partners both ways, the
 // bijection and parent checks; (4) the filled regions' overlap through the
-// clipper.
+// clipper. The box scan tests O(T R) box pairs at worst for T and R
+// contours of one plane (contours, not edges: a few per plane on real data);
+// the clipper runs only on pairs of the same depth whose boxes meet.
 #include <algorithm>
 #include <cmath>
 #include <string>
