@@ -280,6 +280,32 @@ TEST_CASE("the report is deterministic, and its JSON names every figure") {
     CHECK(to_text(a).find("volume ratio") != std::string::npos);
 }
 
+TEST_CASE("slice_mesh_at: the same stack as slice_mesh at the same heights; bad heights") {
+    const TriangleMesh t = testmesh::torus(24, 12);
+    SliceOptions so;
+    so.count = 7;
+    const Result<Stack> a = slice_mesh(t, so);
+    REQUIRE(a.ok());
+    std::vector<double> h;
+    for (const Slice& s : a.value.slices) h.push_back(s.z);
+    const Result<Stack> b = slice_mesh_at(t, h, SliceAxis::Z);
+    REQUIRE(b.ok());
+    REQUIRE(b.value.slices.size() == a.value.slices.size());
+    for (std::size_t k = 0; k < h.size(); ++k) {
+        CHECK(b.value.slices[k].z == a.value.slices[k].z);
+        REQUIRE(b.value.slices[k].contours.size() == a.value.slices[k].contours.size());
+        for (std::size_t c = 0; c < a.value.slices[k].contours.size(); ++c)
+            CHECK(b.value.slices[k].contours[c].points == a.value.slices[k].contours[c].points);
+    }
+    // A height on a vertex (z = 0 has a ring of them) is nudged off it.
+    const Result<Stack> on = slice_mesh_at(t, {0.0}, SliceAxis::Z);
+    REQUIRE(on.ok());
+    CHECK(on.value.slices[0].z > 0.0);
+    CHECK(slice_mesh_at(t, {0.5, 0.5}, SliceAxis::Z).error.code == ErrorCode::InvalidArgument);
+    CHECK(slice_mesh_at(t, {}, SliceAxis::Z).error.code == ErrorCode::InvalidArgument);
+    CHECK(slice_mesh_at(t, {std::nan("")}, SliceAxis::Z).error.where.slice == 0);
+}
+
 TEST_CASE("mesh_io: coincident vertices merge into the lowest index, order kept") {
     TriangleMesh m;
     m.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 0, 0}, {-0.0, 0, 0}, {0, 0, 1}};
