@@ -46,7 +46,9 @@
 // Complexity: O(F log F + S (log F + k)) for F triangles, S samples and k
 // triangles in the cells a query visits (small for evenly sized triangles;
 // a query far from the other surface visits more cells); per plane the
-// clipper's O(N log N); the sections are cut in O(F log P + C) for P planes.
+// clipper's O(N log N); the sections are cut in O(F log P + C) for P planes
+// (when the reconstruction cannot be cut at some plane, each plane is cut on
+// its own to find which: O(F P) in that error case only).
 #pragma once
 
 #include <cstdint>
