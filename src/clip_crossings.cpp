@@ -220,6 +220,38 @@ void touch(const RingSet& rs, int s, Index v, const RingSet& ro, Index f,
     touches.push_back(n);
 }
 
+/// Where the line (u0, u1) meets segment (s0, s1), as a parameter along
+/// s: d0 / (d0 - d1) from the rounded determinants; false when rounding
+/// has lost their opposite signs (both zero, equal, one of them of the
+/// wrong sign: nearly collinear segments), when the quotient is NaN or
+/// outside [0, 1].
+bool crossing_parameter(Point2 s0, Point2 s1, Point2 u0, Point2 u1, double& t) {
+    const double d0 = (u0.x - s0.x) * (u1.y - s0.y) - (u0.y - s0.y) * (u1.x - s0.x);
+    const double d1 = (u0.x - s1.x) * (u1.y - s1.y) - (u0.y - s1.y) * (u1.x - s1.x);
+    if (!((d0 < 0.0 && d1 > 0.0) || (d0 > 0.0 && d1 < 0.0))) return false;
+    t = d0 / (d0 - d1);
+    return t >= 0.0 && t <= 1.0;
+}
+
+/// The crossing point of segments (p0, p1) and (q0, q1), which the exact
+/// predicates found to cross properly. Constructed along p, or along q when
+/// p's rounded determinants are unusable, or the centre of the common box
+/// when both are (the segments are then collinear up to rounding and the
+/// crossing lies anywhere in that box as far as doubles can tell); always
+/// clamped into the common box of the two segments, so finite and between
+/// both segments' ends.
+Point2 crossing_point(Point2 p0, Point2 p1, Point2 q0, Point2 q1, const Box2& box) {
+    double t = 0.0;
+    Point2 x{0.5 * (box.lo.x + box.hi.x), 0.5 * (box.lo.y + box.hi.y)};
+    if (crossing_parameter(p0, p1, q0, q1, t))
+        x = Point2{p0.x + t * (p1.x - p0.x), p0.y + t * (p1.y - p0.y)};
+    else if (crossing_parameter(q0, q1, p0, p1, t))
+        x = Point2{q0.x + t * (q1.x - q0.x), q0.y + t * (q1.y - q0.y)};
+    x.x = std::clamp(x.x, box.lo.x, box.hi.x);
+    x.y = std::clamp(x.y, box.lo.y, box.hi.y);
+    return x;
+}
+
 /// Closed-box test for a point already known to be on the segment's line.
 bool within(Point2 p, Point2 q0, Point2 q1) {
     return std::min(q0.x, q1.x) <= p.x && p.x <= std::max(q0.x, q1.x) &&
@@ -235,17 +267,9 @@ void classify_pair(const RingSet& a, const RingSet& b, Index ea, Index eb,
     const int op0 = to_int(orient(q0, q1, p0)), op1 = to_int(orient(q0, q1, p1));
     const int oq0 = to_int(orient(p0, p1, q0)), oq1 = to_int(orient(p0, p1, q1));
     if (op0 * op1 < 0 && oq0 * oq1 < 0) {
-        // Proper crossing: construct the point (output only) from the
-        // double determinants, clamped into both segments' boxes.
-        const double d0 = (q0.x - p0.x) * (q1.y - p0.y) - (q0.y - p0.y) * (q1.x - p0.x);
-        const double d1 = (q0.x - p1.x) * (q1.y - p1.y) - (q0.y - p1.y) * (q1.x - p1.x);
-        const double t = d0 / (d0 - d1);
-        Point2 x{p0.x + t * (p1.x - p0.x), p0.y + t * (p1.y - p0.y)};
-        Box2 box = intersection(edge_box(a, ea), edge_box(b, eb));
-        x.x = std::clamp(x.x, box.lo.x, box.hi.x);
-        x.y = std::clamp(x.y, box.lo.y, box.hi.y);
+        // Proper crossing: construct the point (output only).
         Node n;
-        n.pos = x;
+        n.pos = crossing_point(p0, p1, q0, q1, intersection(edge_box(a, ea), edge_box(b, eb)));
         n.edge[kSideA] = ea;
         n.edge[kSideB] = eb;
         crossings.push_back(n);

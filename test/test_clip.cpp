@@ -326,6 +326,40 @@ TEST_CASE("clip: a sliver 2^-52 wide between two crossings") {
     CHECK(area(subtract({a}, {b})) == doctest::Approx(1.0 - 0x1p-52).epsilon(1e-15));
 }
 
+TEST_CASE("clip: nearly collinear crossing edges whose rounded determinants cancel") {
+    // Two edges of real sections (the eight sliced at 40 planes, mid-plane 3,
+    // against its reconstruction) that cross properly by the exact
+    // predicates while the rounded distance determinants of p0, p1 to the
+    // line q0 q1 do not have opposite signs: the constructed crossing was
+    // 0 / 0 = NaN, overlap_area returned NaN and intersect() dropped the ring.
+    const Point2 p0{-0.13354063862108098, 0.07045173149099164};
+    const Point2 p1{-0.18400140596402234, 0.046601839387764063};
+    const Point2 q0{-0.17066367515520989, 0.052905814880847182};
+    const Point2 q1{-0.17736575066740209, 0.049738130633258597};
+    REQUIRE(orient2d(q0, q1, p0) == negate(orient2d(q0, q1, p1)));
+    REQUIRE(orient2d(p0, p1, q0) == negate(orient2d(p0, p1, q1)));
+    REQUIRE(orient2d(q0, q1, p0) != Sign::Zero);
+    REQUIRE(orient2d(p0, p1, q0) != Sign::Zero);
+    for (const double off : {0.001, 0.01, 0.05}) {
+        Ring ra{p0, p1, {-0.16, p0.y + off}}, rb{q0, q1, {-0.17, q1.y - off}};
+        if (ring_orientation(ra) == Sign::Negative) ra = reversed(ra);
+        if (ring_orientation(rb) == Sign::Negative) rb = reversed(rb);
+        const PolygonWithHoles a = poly(ra), b = poly(rb);
+        const Region r = intersect(a, b);
+        CHECK(validate_result(r) == "");
+        const double o = overlap_area(a, b);
+        REQUIRE(std::isfinite(o));
+        CHECK(o == doctest::Approx(area(r)).epsilon(1e-9));
+        double bound = 0.0;
+        const Box2 ba = bounding_box(ra), bb = bounding_box(rb);
+        const Point2 lo{std::max(ba.lo.x, bb.lo.x), std::max(ba.lo.y, bb.lo.y)};
+        const Point2 hi{std::min(ba.hi.x, bb.hi.x), std::min(ba.hi.y, bb.hi.y)};
+        const double raster = cliptest::raster_overlap({a}, {b}, lo, hi, 400, 400, bound);
+        CHECK(std::fabs(raster - o) <= bound);
+        CHECK(o >= 0.0);  // a sliver: its true area is below the rounding of its corners
+    }
+}
+
 TEST_CASE("clip: result checker reports violations") {
     CHECK(check_clip_result({poly(reversed(rect(0, 0, 1, 1)))}) != "");
     CHECK(check_clip_result({poly(rect(0, 0, 4, 4), {rect(1, 1, 2, 2)})}) != "");
