@@ -7,6 +7,10 @@
 #include <string>
 #include <vector>
 
+#include "cmbg/dicom.hpp"
+#include "cmbg/mesh_io.hpp"
+#include "cmbg/reconstruct.hpp"
+
 namespace cmbg::cli {
 
 inline constexpr int kExitOk = 0;
@@ -39,6 +43,21 @@ int cmd_check(Args& args);
 int cmd_groups(Args& args);
 int cmd_render(Args& args);
 int cmd_slice(Args& args);
+int cmd_rois(Args& args);
+
+// ---- DICOM RT-STRUCT input (cmd_rois.cpp, issue 12) ----
+/// A loaded structure set and the stack of the selected ROI (for messages).
+struct DicomInput {
+    RtStruct rt;
+    RoiStack rs;
+};
+/// Whether a path is DICOM: "DICM" at byte 128, or the extension .dcm.
+bool is_dicom_input(const std::string& path);
+/// The stack of the ROI named or numbered selector (warnings to stderr).
+Result<Stack> load_dicom_roi(const std::string& path, const std::string& selector, DicomInput& keep);
+/// --all-rois: one STL per ROI in dir, a summary line each; the exit code.
+int reconstruct_all_rois(const std::string& path, const std::string& dir, const ReconstructOptions& options,
+                         const MeshWriteOptions& write_options);
 
 /// The result failed the B-Rep check (the mesh is still written).
 inline constexpr int kExitInvalidResult = 3;

@@ -13,6 +13,8 @@ namespace {
 
 constexpr const char* kHelp =
     "usage: cmbg reconstruct STACK.cnt -o OUT.{obj,off,ply,stl} [options]\n"
+    "       cmbg reconstruct PLAN.dcm --roi NAME|NUMBER -o OUT.stl [options]\n"
+    "       cmbg reconstruct PLAN.dcm --all-rois -o DIR/ [options]\n"
     "\n"
     "Builds the closed surface through the stack's contours: mapping groups\n"
     "decide which regions of consecutive slices connect, Boissonnat-Geiger\n"
@@ -28,6 +30,8 @@ constexpr const char* kHelp =
     "  --ply-ascii        PLY as text instead of binary\n"
     "  --no-repair        do not split pinched vertices and edges\n"
     "  --no-self-check    skip the self-intersection test\n"
+    "  --roi NAME|NUMBER  DICOM RT-STRUCT input: the ROI to reconstruct\n"
+    "  --all-rois         DICOM RT-STRUCT input: every ROI, one DIR/NUMBER_NAME.stl each\n"
     "\n"
     "Exit 0 when the result is a closed, oriented, manifold solid without\n"
     "self-intersections; 1 on bad input; 2 on usage errors; 3 when the mesh was\n"
@@ -52,6 +56,8 @@ int cmd_reconstruct(Args& args) {
     write_options.ply_ascii = args.flag("--ply-ascii");
     options.repair_pinches = !args.flag("--no-repair");
     options.self_intersections = !args.flag("--no-self-check");
+    const std::string roi = args.value("--roi");
+    const bool all_rois = args.flag("--all-rois");
     const std::vector<std::string> files = args.positional();
     if (problem.empty()) problem = args.problem();
     if (!problem.empty()) return usage_error("reconstruct", problem);
@@ -63,10 +69,15 @@ int cmd_reconstruct(Args& args) {
         return usage_error("reconstruct", "--threads must be a whole number from 0 to 1024");
     options.method = method == "bg" ? Method::DirectBG : Method::ContourMapBG;
     options.threads = static_cast<unsigned>(threads);
+    const bool dicom = is_dicom_input(files[0]);
+    if ((all_rois || !roi.empty()) && !dicom)
+        return usage_error("reconstruct", "--roi and --all-rois need a DICOM RT-STRUCT input");
+    if (all_rois) return reconstruct_all_rois(files[0], out, options, write_options);
     if (Result<MeshFormat> f = mesh_format_for_path(out); !f.ok())
         return usage_error("reconstruct", f.error.message);
 
-    Result<Stack> stack = read_cnt_file(files[0]);
+    DicomInput dicom_input;
+    Result<Stack> stack = dicom ? load_dicom_roi(files[0], roi, dicom_input) : read_cnt_file(files[0]);
     if (!stack.ok()) {
         std::fprintf(stderr, "%s\n", stack.error.to_string().c_str());
         return kExitBadInput;
@@ -76,6 +87,7 @@ int cmd_reconstruct(Args& args) {
     Result<Reconstruction> r = reconstruct(std::move(stack.value), options);
     if (tty) std::fprintf(stderr, "%*s\r", 60, "");
     if (!r.ok()) {
+        if (dicom) r.error = annotate(r.error, dicom_input.rt, dicom_input.rs);
         std::fprintf(stderr, "%s\n", r.error.to_string().c_str());
         return kExitBadInput;
     }

@@ -20,6 +20,8 @@ constexpr const char* kUsage =
     "  check MESH                     B-Rep report: closed, oriented, manifold, genus\n"
     "  render MESH -o PICTURE.png     a shaded picture of a mesh\n"
     "  slice MESH -n N -o STACK.cnt   cut a closed mesh into a contour stack\n"
+    "  rois PLAN.dcm                  the ROIs of a DICOM RT Structure Set\n"
+    "                                 (reconstruct PLAN.dcm --roi NAME|NUMBER -o M)\n"
     "\n"
     "Run 'cmbg <command> --help' for a command's options.\n"
     "Exit codes: 0 ok, 1 bad input, 2 usage, 3 result failed its check.\n";
@@ -48,6 +50,7 @@ int main(int argc, char** argv) {
     if (cmd == "groups") return cmd_groups(args);
     if (cmd == "render") return cmd_render(args);
     if (cmd == "slice") return cmd_slice(args);
+    if (cmd == "rois") return cmd_rois(args);
     std::fprintf(stderr, "cmbg: unknown command '%s' (try cmbg --help)\n", cmd.c_str());
     return kExitUsage;
 }
