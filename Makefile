@@ -81,8 +81,12 @@ $(TESTBIN): $(TEST_OBJ) $(LIB)
 	$(CXX) $(TEST_OBJ) $(LIB) $(ALL_LDFLAGS) -o $@
 
 # TEST_ARGS passes doctest options, e.g. make test TEST_ARGS='-ts=clip'.
+# The DICOM tests read two real RT-STRUCT samples fetched (not installed, not
+# committed) by test/fetch_dicom_samples.sh; they skip when it cannot.
+CMBG_DICOM_SAMPLES ?= $(HOME)/.cache/cmbg-samples
 test: $(TESTBIN) $(CLI)
-	CMBG_CLI=$(CLI) $(TESTBIN) $(TEST_ARGS)
+	@sh test/fetch_dicom_samples.sh "$(CMBG_DICOM_SAMPLES)"
+	CMBG_DICOM_SAMPLES="$(CMBG_DICOM_SAMPLES)" CMBG_CLI=$(CLI) $(TESTBIN) $(TEST_ARGS)
 
 $(BUILD)/bench/%: bench/%.cpp $(LIB) bench/bench_util.hpp
 	@mkdir -p $(dir $@)

@@ -6,14 +6,14 @@
 //   1. skip POINT / OPEN_* / unknown types and contours with a value problem
 //      or fewer than 3 points, each with a warning;             O(n)
 //   2. per contour: z range, mean z, Newell normal (about the centroid);  O(m)
-//   3. planes = the z of the "flat" contours (z spread ≤ kDicomSliceMergeMm),
+//   3. planes = the least z of the "flat" contours (z spread ≤ kDicomSliceMergeMm),
 //      sorted, merged within kDicomSliceMergeMm; spacing = the least gap;
 //      no flat contour at all: the planes are oblique (parallel or not), an
 //      error;                                                    O(n log n)
 //   4. a contour whose z spread exceeds tol = max(kDicomSliceMergeMm,
 //      kDicomPlanarityFraction · spacing) is either planar in a tilted plane
-//      (its points lie within tol of its own Newell plane): mixed planes, an
-//      error; or not planar: reported and skipped;
+//      (its points lie within kDicomSliceMergeMm of its own Newell plane):
+//      mixed planes, an error; or not planar: reported and skipped;
 //   5. each remaining contour goes to the nearest plane within tol (else its
 //      own mean z); contours of one slice in file order.      O(n log n)
 // The tolerances decide how to read decimal-string input, not geometry: every
@@ -44,10 +44,11 @@ Measured measure(const DicomContour& c, int index) {
     for (const Point3& p : c.points) {
         m.z_min = std::min(m.z_min, p.z);
         m.z_max = std::max(m.z_max, p.z);
-        m.centroid.x += p.x / n;
-        m.centroid.y += p.y / n;
-        m.centroid.z += p.z / n;
+        m.centroid.x += p.x;
+        m.centroid.y += p.y;
+        m.centroid.z += p.z;
     }
+    m.centroid = {m.centroid.x / n, m.centroid.y / n, m.centroid.z / n};
     m.z_mean = m.centroid.z;
     Point3 sum;
     for (std::size_t i = 0; i < c.points.size(); ++i) {
@@ -143,7 +144,7 @@ Result<RoiStack> roi_to_stack(const RtStruct& rt, int r) {
     // 3. the axial planes of the flat contours.
     std::vector<double> planes;
     for (const Measured& m : used)
-        if (m.z_max - m.z_min <= kDicomSliceMergeMm) planes.push_back(m.z_mean);
+        if (m.z_max - m.z_min <= kDicomSliceMergeMm) planes.push_back(m.z_min);  // a value of the file
     if (planes.empty()) {
         const Measured& first = used.front();
         for (const Measured& m : used)
@@ -180,7 +181,7 @@ Result<RoiStack> roi_to_stack(const RtStruct& rt, int r) {
     for (const Measured& m : used) {
         const double spread = m.z_max - m.z_min;
         if (spread > tol) {
-            if (m.off_plane <= tol) {
+            if (m.off_plane <= kDicomSliceMergeMm) {
                 out.error = make_error(ErrorCode::InvalidArgument, where,
                                        label + ": mixed planes: " + item(m.index) + " is planar with normal " +
                                            normal_text(m.normal) + ", not parallel to the axial slices");

@@ -55,9 +55,10 @@ struct DicomInput {
 bool is_dicom_input(const std::string& path);
 /// The stack of the ROI named or numbered selector (warnings to stderr).
 Result<Stack> load_dicom_roi(const std::string& path, const std::string& selector, DicomInput& keep);
-/// --all-rois: one STL per ROI in dir, a summary line each; the exit code.
-int reconstruct_all_rois(const std::string& path, const std::string& dir, const ReconstructOptions& options,
-                         const MeshWriteOptions& write_options);
+/// --all-rois: one mesh per ROI in dir (format: a mesh file extension), a
+/// summary line each; the exit code.
+int reconstruct_all_rois(const std::string& path, const std::string& dir, const std::string& format,
+                         const ReconstructOptions& options, const MeshWriteOptions& write_options);
 
 /// The result failed the B-Rep check (the mesh is still written).
 inline constexpr int kExitInvalidResult = 3;

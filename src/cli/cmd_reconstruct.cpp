@@ -32,6 +32,7 @@ constexpr const char* kHelp =
     "  --no-self-check    skip the self-intersection test\n"
     "  --roi NAME|NUMBER  DICOM RT-STRUCT input: the ROI to reconstruct\n"
     "  --all-rois         DICOM RT-STRUCT input: every ROI, one DIR/NUMBER_NAME.stl each\n"
+    "  --format EXT       with --all-rois: obj, off, ply or stl (default stl)\n"
     "\n"
     "Exit 0 when the result is a closed, oriented, manifold solid without\n"
     "self-intersections; 1 on bad input; 2 on usage errors; 3 when the mesh was\n"
@@ -58,6 +59,7 @@ int cmd_reconstruct(Args& args) {
     options.self_intersections = !args.flag("--no-self-check");
     const std::string roi = args.value("--roi");
     const bool all_rois = args.flag("--all-rois");
+    const std::string all_format = args.value("--format", "stl");
     const std::vector<std::string> files = args.positional();
     if (problem.empty()) problem = args.problem();
     if (!problem.empty()) return usage_error("reconstruct", problem);
@@ -72,7 +74,7 @@ int cmd_reconstruct(Args& args) {
     const bool dicom = is_dicom_input(files[0]);
     if ((all_rois || !roi.empty()) && !dicom)
         return usage_error("reconstruct", "--roi and --all-rois need a DICOM RT-STRUCT input");
-    if (all_rois) return reconstruct_all_rois(files[0], out, options, write_options);
+    if (all_rois) return reconstruct_all_rois(files[0], out, all_format, options, write_options);
     if (Result<MeshFormat> f = mesh_format_for_path(out); !f.ok())
         return usage_error("reconstruct", f.error.message);
 

@@ -100,8 +100,11 @@ Result<Stack> load_dicom_roi(const std::string& path, const std::string& selecto
     return out;
 }
 
-int reconstruct_all_rois(const std::string& path, const std::string& dir, const ReconstructOptions& options,
-                         const MeshWriteOptions& write_options) {
+int reconstruct_all_rois(const std::string& path, const std::string& dir, const std::string& format,
+                         const ReconstructOptions& options, const MeshWriteOptions& write_options) {
+    if (Result<MeshFormat> f = mesh_format_for_path("x." + format); !f.ok())
+        return usage_error("reconstruct", "--format: " + f.error.message);
+    if (dir.empty()) return usage_error("reconstruct", "missing -o DIR (the folder for the meshes)");
     Result<RtStruct> rt = read_rtstruct_file(path);
     if (!rt.ok()) {
         std::fprintf(stderr, "%s\n", rt.error.to_string().c_str());
@@ -133,7 +136,7 @@ int reconstruct_all_rois(const std::string& path, const std::string& dir, const 
             ++failed;
             continue;
         }
-        const std::string out = prefix + roi_file_stem(roi) + ".stl";
+        const std::string out = prefix + roi_file_stem(roi) + "." + format;
         if (Error e = write_mesh_file(out, r.value.mesh, write_options); !e.ok()) {
             std::printf("%s: FAILED: %s\n", label.c_str(), e.to_string().c_str());
             ++failed;
