@@ -301,3 +301,32 @@ TEST_CASE("dicom: duplicate ROI numbers are an error; contours of undeclared ROI
 }
 
 }  // TEST_SUITE
+
+TEST_SUITE("dicom") {
+
+TEST_CASE("dicom: the fuzz seeds (fixtures/fuzz/read_dicom) read to their known content") {
+    dcmw::Roi box;
+    box.number = 1;
+    box.name = "box";
+    box.contours = {dcmw::square(0, 0, 2, 0), dcmw::square(0, 0, 2, 2.5), dcmw::square(0, 0, 1, 2.5)};
+    dcmw::Contour p;
+    p.type = "POINT";
+    p.points = {{0, 0, 0}};
+    dcmw::Roi pt;
+    pt.number = 2;
+    pt.name = "pt";
+    pt.contours = {p};
+    for (const char* name : {"explicit_defined", "explicit_undefined", "implicit_defined", "implicit_undefined",
+                             "raw_implicit"}) {
+        CAPTURE(name);
+        const cmbg::Result<cmbg::RtStruct> rt =
+            cmbg::read_rtstruct_file(std::string("fixtures/fuzz/read_dicom/") + name + ".dcm");
+        REQUIRE_MESSAGE(rt.ok(), rt.error.to_string());
+        if (std::string(name) == "raw_implicit")
+            check_same(rt.value, {box});
+        else
+            check_same(rt.value, {box, pt});
+    }
+}
+
+}  // TEST_SUITE
