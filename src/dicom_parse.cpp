@@ -27,6 +27,9 @@ constexpr std::size_t kNoEnd = static_cast<std::size_t>(-1);  ///< undefined-len
 constexpr std::size_t kMagicSize = 4;                          ///< "DICM"
 constexpr std::size_t kShortHeader = 8;
 constexpr std::size_t kLongHeader = 12;
+/// Declared lengths from here up are reported as LimitExceeded (absurd for
+/// any RT-STRUCT, typical of garbage) rather than as a truncated file.
+constexpr std::uint32_t kHugeLength = 1u << 31;
 
 constexpr const char* kImplicitLittle = "1.2.840.10008.1.2";
 constexpr const char* kExplicitLittle = "1.2.840.10008.1.2.1";
@@ -268,7 +271,7 @@ private:
                        std::uint32_t tag) const {
         const std::size_t room = limit - pos >= header ? limit - pos - header : 0;
         if (len > room)
-            return dicom_error(len > b_.size() ? ErrorCode::LimitExceeded : ErrorCode::Truncated, file_, pos,
+            return dicom_error(len >= kHugeLength ? ErrorCode::LimitExceeded : ErrorCode::Truncated, file_, pos,
                                tag,
                                "declared length " + std::to_string(len) + " exceeds the " +
                                    std::to_string(room) + " bytes that remain in the " +
@@ -305,8 +308,7 @@ Error read_meta(std::string_view b, const std::string& file, std::size_t& pos, s
             len = u32(b, pos + 8);
         }
         if (len == kUndefinedLength || len > b.size() - pos - header)
-            return dicom_error(len == kUndefinedLength || len > b.size() ? ErrorCode::LimitExceeded
-                                                                         : ErrorCode::Truncated,
+            return dicom_error(len >= kHugeLength ? ErrorCode::LimitExceeded : ErrorCode::Truncated,
                                file, pos, tag,
                                "declared length " + std::to_string(len) + " exceeds the " +
                                    std::to_string(b.size() - pos - header) + " bytes that remain in the file");
