@@ -8,6 +8,7 @@
 #include <chrono>
 #include <thread>
 
+#include "cmbg/repair.hpp"
 #include "reconstruct_internal.hpp"
 
 namespace cmbg {
@@ -142,8 +143,10 @@ Result<Reconstruction> reconstruct(Stack stack, const ReconstructOptions& option
         return result;
     }
     auto t0 = Clock::now();
+    if (options.repair_touching) (void)repair_touching(stack, report.input_repairs);
     ValidationReport validation = normalize_and_validate(stack);
-    report.input_repairs = std::move(validation.repairs);
+    report.input_repairs.insert(report.input_repairs.end(), validation.repairs.begin(),
+                                validation.repairs.end());
     if (!validation.error.ok()) {
         result.error = validation.error;
         return result;

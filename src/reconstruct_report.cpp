@@ -1,5 +1,6 @@
 // reconstruct_report.cpp — the pipeline report as JSON (reconstruct.hpp).
 #include "cmbg/reconstruct.hpp"
+#include "cmbg/repair.hpp"
 #include "json_writer.hpp"
 
 namespace cmbg {
@@ -10,9 +11,7 @@ std::string to_json(const ReconstructReport& r) {
     j.key("input_repairs").begin_array();
     for (const Repair& rep : r.input_repairs) {
         j.begin_object();
-        const char* kind = rep.kind == Repair::Kind::DuplicateVertex ? "duplicate_vertex"
-                           : rep.kind == Repair::Kind::ClosingVertex ? "closing_vertex"
-                                                                     : "reoriented";
+        const char* kind = repair_kind_name(rep.kind);
         j.field("kind", kind).field("slice", rep.where.slice).field("contour", rep.where.contour);
         j.field("vertex", rep.where.vertex).field("line", static_cast<std::int64_t>(rep.where.line));
         j.field("message", rep.message).end_object();

@@ -46,6 +46,10 @@ struct Repair {
         DuplicateVertex,   ///< a vertex equal to its predecessor was removed
         ClosingVertex,     ///< a last vertex repeating the first was removed
         Reoriented,        ///< a contour's vertex order was reversed to match its nesting
+        // Touching-contour repairs (repair.hpp, opt-in: --repair):
+        TouchRewritten,    ///< touching contours of a slice were re-traced as simple loops
+        TouchSeparated,    ///< loops meeting at one point were moved apart there by a tiny shift
+        ChannelRemoved,    ///< coincident edge pieces (zero-width channel, keyhole cut, spike) removed
     };
     Kind kind;
     Location where;

@@ -56,6 +56,10 @@ struct ReconstructOptions {
     double max_edge_fraction = 1.0 / 32.0;
     bool repair_pinches = true;                   ///< split pinched vertices / edges
     bool self_intersections = true;               ///< run the self-intersection test
+    /// Rewrite touching contours (keyholes, voxel outlines meeting at a
+    /// corner) into simple, non-touching ones before validation
+    /// (repair_touching, repair.hpp); each change is in input_repairs.
+    bool repair_touching = false;
 };
 
 /// What happened in one slab (between slice lower and lower + 1; lower = -1
@@ -79,7 +83,7 @@ struct SlabReport {
 };
 
 struct ReconstructReport {
-    std::vector<Repair> input_repairs;  ///< duplicates removed, contours reoriented
+    std::vector<Repair> input_repairs;  ///< touching repaired, duplicates removed, contours reoriented
     std::uint64_t resampled_points = 0; ///< points added on long edges (max_edge_fraction)
     std::vector<ConformStats> conform;  ///< per slice
     std::vector<SlabReport> slabs;      ///< slabs[k] has lower = k - 1

@@ -5,7 +5,11 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
+
+#include "cmbg/contour.hpp"
+#include "cmbg/status.hpp"
 
 namespace cmbg::cli {
 
@@ -48,5 +52,29 @@ double number_option(Args& args, const std::string& name, double fallback, std::
 
 /// Prints "cmbg <cmd>: <message>" to stderr and returns kExitUsage.
 int usage_error(const std::string& cmd, const std::string& message);
+
+/// Output files written all or nothing (output.cpp): each goes to a
+/// temporary file in its directory, renamed into place only when every file
+/// was written; on failure no output file is created or replaced.
+class OutputFiles {
+public:
+    /// Queues bytes for path.
+    void add(const std::string& path, std::string bytes);
+    /// Writes and renames every queued file; the first error, nothing left behind.
+    [[nodiscard]] Error commit();
+
+private:
+    std::vector<std::pair<std::string, std::string>> files_;
+};
+
+/// commit(); on failure prints the error and returns kExitBadInput, else kExitOk.
+[[nodiscard]] int write_outputs(OutputFiles& files);
+
+/// After a validation error: if the stack's contours touch and --repair
+/// would rewrite them, says so on stderr.
+void print_repair_hint(const Stack& stack, const Error& error);
+
+/// One stderr line per repair: "cmbg CMD: repair: LOCATION KIND: MESSAGE".
+void print_repairs_stderr(const char* cmd, const std::vector<Repair>& repairs);
 
 }  // namespace cmbg::cli

@@ -89,10 +89,9 @@ int cmd_groups(Args& args) {
             std::fprintf(stderr, "%s\n", d.error.to_string().c_str());
             return kExitBadInput;
         }
-        if (Error e = write_file(dot, d.value); !e.ok()) {
-            std::fprintf(stderr, "%s\n", e.to_string().c_str());
-            return kExitBadInput;
-        }
+        OutputFiles outputs;  // a temporary file renamed into place (output.cpp)
+        outputs.add(dot, std::move(d.value));
+        if (const int code = write_outputs(outputs); code != kExitOk) return code;
     }
     return kExitOk;
 }

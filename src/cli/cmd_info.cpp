@@ -5,24 +5,31 @@
 #include "cli.hpp"
 #include "cmbg/forest.hpp"
 #include "cmbg/io.hpp"
+#include "cmbg/repair.hpp"
 
 namespace cmbg::cli {
 namespace {
 
 constexpr const char* kHelp =
-    "usage: cmbg info STACK.cnt\n"
+    "usage: cmbg info STACK.cnt [--repair]\n"
     "\n"
     "Reads a NUAGES .cnt stack, repairs what is safe to repair (duplicate\n"
     "vertices, repeated closing vertices, orientation) and reports every\n"
     "repair, validates it (simple, non-touching contours, increasing z) and\n"
     "prints per slice: z, contours, vertices, solids, holes, nesting depth.\n"
-    "Exit 1 with the first problem (file:line, slice, contour, vertex) if invalid.\n";
+    "Exit 1 with the first problem (file:line, slice, contour, vertex) if invalid.\n"
+    "\n"
+    "  --repair   first rewrite touching contours (keyholes, outlines meeting at a\n"
+    "             point) into separate simple ones, each repair reported\n";
 
 const char* repair_name(Repair::Kind k) {
     switch (k) {
         case Repair::Kind::DuplicateVertex: return "removed duplicate vertex";
         case Repair::Kind::ClosingVertex: return "removed repeated closing vertex";
         case Repair::Kind::Reoriented: return "reversed orientation";
+        case Repair::Kind::TouchRewritten: return "rewrote touching contours";
+        case Repair::Kind::TouchSeparated: return "separated a touch point";
+        case Repair::Kind::ChannelRemoved: return "removed a zero-width channel";
     }
     return "repair";
 }
@@ -41,6 +48,7 @@ int cmd_info(Args& args) {
         std::fputs(kHelp, stdout);
         return kExitOk;
     }
+    const bool repair = args.flag("--repair");
     const std::vector<std::string> files = args.positional();
     if (!args.problem().empty()) return usage_error("info", args.problem());
     if (files.size() != 1) return usage_error("info", "expected one STACK.cnt file");
@@ -51,7 +59,14 @@ int cmd_info(Args& args) {
         return kExitBadInput;
     }
     Stack& stack = read.value;
+    const Stack input = repair ? Stack{} : stack;  // for the --repair hint
+    std::vector<Repair> touch;
+    if (repair) {
+        (void)repair_touching(stack, touch);
+        print_repairs_stderr("info", touch);
+    }
     ValidationReport report = normalize_and_validate(stack);
+    report.repairs.insert(report.repairs.begin(), touch.begin(), touch.end());
     std::printf("file: %s\n", files[0].c_str());
     std::size_t contours = 0;
     for (const Slice& s : stack.slices) contours += s.contours.size();
@@ -61,6 +76,7 @@ int cmd_info(Args& args) {
         print_repairs(report.repairs);
         std::printf("validation: FAILED\n");
         std::fprintf(stderr, "%s\n", report.error.to_string().c_str());
+        if (!repair) print_repair_hint(input, report.error);
         return kExitBadInput;
     }
     std::printf("%-6s %-12s %-9s %-9s %-7s %-6s %-6s\n", "slice", "z", "contours", "vertices",

@@ -26,6 +26,8 @@ constexpr const char* kHelp =
     "  --report FILE      the full report as JSON (groups, events, repairs, check, timings)\n"
     "  --png FILE         also render a picture of the result\n"
     "  --ply-ascii        PLY as text instead of binary\n"
+    "  --repair           rewrite touching contours (keyholes, outlines meeting at a\n"
+    "                     point) into separate simple ones; each repair on stderr\n"
     "  --no-repair        do not split pinched vertices and edges\n"
     "  --no-self-check    skip the self-intersection test\n"
     "\n"
@@ -51,6 +53,7 @@ int cmd_reconstruct(Args& args) {
     MeshWriteOptions write_options;
     write_options.ply_ascii = args.flag("--ply-ascii");
     options.repair_pinches = !args.flag("--no-repair");
+    options.repair_touching = args.flag("--repair");
     options.self_intersections = !args.flag("--no-self-check");
     const std::vector<std::string> files = args.positional();
     if (problem.empty()) problem = args.problem();
@@ -73,29 +76,23 @@ int cmd_reconstruct(Args& args) {
     }
     const bool tty = isatty(STDERR_FILENO) != 0;
     if (tty) std::fprintf(stderr, "reconstructing %s ...\r", files[0].c_str());
+    const Stack input = options.repair_touching ? Stack{} : stack.value;  // for the hint
     Result<Reconstruction> r = reconstruct(std::move(stack.value), options);
     if (tty) std::fprintf(stderr, "%*s\r", 60, "");
     if (!r.ok()) {
         std::fprintf(stderr, "%s\n", r.error.to_string().c_str());
+        if (!options.repair_touching) print_repair_hint(input, r.error);
         return kExitBadInput;
     }
     const ReconstructReport& rep = r.value.report;
-    if (Error e = write_mesh_file(out, r.value.mesh, write_options); !e.ok()) {
-        std::fprintf(stderr, "%s\n", e.to_string().c_str());
-        return kExitBadInput;
-    }
-    if (!report_path.empty())
-        if (Error e = write_file(report_path, to_json(rep) + "\n"); !e.ok()) {
-            std::fprintf(stderr, "%s\n", e.to_string().c_str());
-            return kExitBadInput;
-        }
+    if (options.repair_touching) print_repairs_stderr("reconstruct", rep.input_repairs);
+    // Every output is complete before any is renamed into place (output.cpp).
+    OutputFiles outputs;
+    outputs.add(out, write_mesh(r.value.mesh, mesh_format_for_path(out).value, write_options));
+    if (!report_path.empty()) outputs.add(report_path, to_json(rep) + "\n");
     if (!png_path.empty())
-        if (Error e = write_file(png_path, encode_png(render(r.value.mesh.vertices,
-                                                            r.value.mesh.triangles)));
-            !e.ok()) {
-            std::fprintf(stderr, "%s\n", e.to_string().c_str());
-            return kExitBadInput;
-        }
+        outputs.add(png_path, encode_png(render(r.value.mesh.vertices, r.value.mesh.triangles)));
+    if (const int code = write_outputs(outputs); code != kExitOk) return code;
     std::uint64_t steiner = 0, bg_calls = 0, caps = 0, events = 0, bridges = 0;
     for (const ConformStats& c : rep.conform) steiner += c.steiner_delaunay + c.steiner_gabriel;
     for (const SlabReport& s : rep.slabs) {

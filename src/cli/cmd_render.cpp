@@ -54,12 +54,9 @@ int cmd_render(Args& args) {
                              v, mesh.value.vertices.size());
                 return kExitBadInput;
             }
-    if (Error e = write_file(out, encode_png(render(mesh.value.vertices, mesh.value.triangles, o)));
-        !e.ok()) {
-        std::fprintf(stderr, "%s\n", e.to_string().c_str());
-        return kExitBadInput;
-    }
-    return kExitOk;
+    OutputFiles outputs;  // a temporary file renamed into place (output.cpp)
+    outputs.add(out, encode_png(render(mesh.value.vertices, mesh.value.triangles, o)));
+    return write_outputs(outputs);
 }
 
 }  // namespace cmbg::cli

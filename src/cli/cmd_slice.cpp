@@ -66,31 +66,27 @@ int cmd_slice(Args& args) {
         std::fprintf(stderr, "%s: %s\n", files[0].c_str(), stack.error.to_string().c_str());
         return kExitBadInput;
     }
-    Error e = write_file(out, write_cnt(stack.value));
-    if (!e.ok()) {
-        std::fprintf(stderr, "%s\n", e.to_string().c_str());
-        return kExitBadInput;
-    }
-    std::size_t contours = 0;
-    for (const Slice& s : stack.value.slices) contours += s.contours.size();
-    std::printf("%s: %zu slices, %zu contours, %zu vertices\n", out.c_str(),
-                stack.value.slices.size(), contours, vertex_count(stack.value));
+    OutputFiles outputs;  // both stacks or neither (output.cpp)
+    outputs.add(out, write_cnt(stack.value));
+    Result<Stack> m;
     if (!mid.empty()) {
         options.mid = true;
-        Result<Stack> m = slice_mesh(mesh.value, options);
+        m = slice_mesh(mesh.value, options);
         if (!m.ok()) {
             std::fprintf(stderr, "%s: mid-planes: %s\n", files[0].c_str(),
                          m.error.to_string().c_str());
             return kExitBadInput;
         }
-        e = write_file(mid, write_cnt(m.value));
-        if (!e.ok()) {
-            std::fprintf(stderr, "%s\n", e.to_string().c_str());
-            return kExitBadInput;
-        }
+        outputs.add(mid, write_cnt(m.value));
+    }
+    if (const int code = write_outputs(outputs); code != kExitOk) return code;
+    std::size_t contours = 0;
+    for (const Slice& s : stack.value.slices) contours += s.contours.size();
+    std::printf("%s: %zu slices, %zu contours, %zu vertices\n", out.c_str(),
+                stack.value.slices.size(), contours, vertex_count(stack.value));
+    if (!mid.empty())
         std::printf("%s: %zu mid-plane slices, %zu vertices\n", mid.c_str(),
                     m.value.slices.size(), vertex_count(m.value));
-    }
     return kExitOk;
 }
 
