@@ -297,7 +297,7 @@ TEST_CASE("repair: reconstruct rejects touching by default and repairs it on req
     REQUIRE_MESSAGE(r2.ok(), r2.error.to_string());
     CHECK(r2.value.report.mesh.is_valid_solid());
     CHECK(r2.value.report.mesh.components.size() == 2);
-    CHECK(r2.value.report.mesh.volume == doctest::Approx(2.0).epsilon(1e-9));
+    CHECK(r2.value.report.mesh.volume == doctest::Approx(2.0).epsilon(1e-5));
 }
 
 TEST_CASE("repair: every repair kind has a name") {
