@@ -124,9 +124,10 @@ bool sort_around(const std::vector<Point2>& pts, std::uint32_t p, std::uint32_t*
         if (ha != hb) return ha < hb;
         return orient2d(v, pts[a], pts[b]) == Sign::Positive;
     });
-    for (std::uint32_t* it = first; it + 1 < last; ++it)
-        if (half(pts[it[0]]) == half(pts[it[1]]) &&
-            orient2d(v, pts[it[0]], pts[it[1]]) == Sign::Zero)
+    const std::ptrdiff_t n = last - first;  // no pointer arithmetic on an empty (null) range
+    for (std::ptrdiff_t i = 0; i + 1 < n; ++i)
+        if (half(pts[first[i]]) == half(pts[first[i + 1]]) &&
+            orient2d(v, pts[first[i]], pts[first[i + 1]]) == Sign::Zero)
             return false;
     return true;
 }

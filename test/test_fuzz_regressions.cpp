@@ -10,6 +10,7 @@
 #include "cmbg/forest.hpp"
 #include "cmbg/io.hpp"
 #include "cmbg/reconstruct.hpp"
+#include "cmbg/repair.hpp"
 
 TEST_SUITE("fuzz") {
 
@@ -65,4 +66,23 @@ TEST_CASE("fuzz validate: a clockwise triangle with its closing vertex repeated"
     CHECK(cmbg::check_forest(slice, forest) == "");
 }
 
+// fuzz_repair: one contour (7,0) (0,0) (5,7) (0,0) (0,0) — after removing the
+// repeated vertex, every edge occurs twice (a spike out and back), so every
+// piece cancels and a point is left with no edge. Sorting its empty
+// adjacency did pointer arithmetic on a null pointer (UBSan). Fixed in
+// src/repair_graph.cpp (index loop). The even-odd region is empty: the
+// repair removes the contour and reports it.
+TEST_CASE("fuzz repair: a contour that is all spike cancels to an empty slice") {
+    const std::vector<std::uint8_t> bytes = {0x00, 0x32, 0x07, 0x00, 0x75, 0x00, 0x00, 0x00, 0x01, 0x0a};
+    fuzz::ByteReader in(bytes.data(), bytes.size());
+    cmbg::Slice slice = fuzz::decode_slice(in, 0.0, 4);
+    REQUIRE(slice.contours.size() == 1);
+    std::vector<cmbg::Repair> repairs;
+    REQUIRE(cmbg::repair_touching_slice(slice, 0, repairs));
+    CHECK(slice.contours.empty());
+    CHECK(cmbg::validate_slice(slice, 0).ok());
+    CHECK_FALSE(repairs.empty());
+}
+
+//@@NEXT@@
 }  // TEST_SUITE("fuzz")
