@@ -6,16 +6,19 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "repair_internal.hpp"
 
 namespace cmbg::detail {
 namespace {
 
-/// Grid cells per point (the grid has about this many cells per vertex).
-constexpr double kCellsPerPoint = 1.0;
-/// Upper bound on the grid's cells along one axis.
-constexpr std::uint32_t kMaxGridSide = 4096;
+/// Cells of the sparse grid are at most the edges' mean length (at least this many
+/// units in the last place of the largest coordinate, so rounding stays far
+/// below a cell).
+constexpr double kMinCellUlps = 64.0;
+/// Columns and rows are clamped to this index range (keys pack two of them).
+constexpr double kMaxCellIndex = 2147483647.0;
 
 struct Record {
     Point2 p;
@@ -32,37 +35,40 @@ struct OnEdge {
     std::uint32_t edge, point;
 };
 
-/// A uniform grid over the points' bounding box mapping coordinates to cells
-/// (monotone in each coordinate, so a point inside an edge's box falls in
-/// one of the cells of that box).
+/// A sparse uniform grid of square cells about one mean edge long: each
+/// edge is entered into the cells along it (column by column, one cell of
+/// margin for rounding), each point looks up its own cell. Cell indices are
+/// monotone in the coordinates, so a point on an edge falls into a column
+/// of that edge; the margin covers the rounding of the edge's y-range in
+/// that column. O(n + total length / cell) entries: O(n) for any outline.
 class Grid {
 public:
-    Grid(const std::vector<Point2>& pts) {
-        lo_ = hi_ = pts.front();
+    Grid(const std::vector<Point2>& pts, double mean_length) {
+        lo_ = pts.front();
+        double big = 0.0;
         for (const Point2 p : pts) {
             lo_.x = std::min(lo_.x, p.x), lo_.y = std::min(lo_.y, p.y);
-            hi_.x = std::max(hi_.x, p.x), hi_.y = std::max(hi_.y, p.y);
+            big = std::max({big, std::fabs(p.x), std::fabs(p.y)});
         }
-        const double side = std::ceil(std::sqrt(kCellsPerPoint * static_cast<double>(pts.size())));
-        side_ = static_cast<std::uint32_t>(std::min<double>(std::max(side, 1.0), kMaxGridSide));
-        const double w = hi_.x - lo_.x, h = hi_.y - lo_.y;
-        // Degenerate or overflowing extents: one cell on that axis.
-        sx_ = (w > 0.0 && std::isfinite(w)) ? side_ / w : 0.0;
-        sy_ = (h > 0.0 && std::isfinite(h)) ? side_ / h : 0.0;
+        const double ulp = std::nextafter(big, std::numeric_limits<double>::infinity()) - big;
+        cell_ = std::max(mean_length, kMinCellUlps * ulp);
+        if (!(cell_ > 0.0) || !std::isfinite(cell_)) cell_ = 1.0;
     }
-    std::uint32_t side() const { return side_; }
-    std::uint32_t cx(double x) const { return clamp((x - lo_.x) * sx_); }
-    std::uint32_t cy(double y) const { return clamp((y - lo_.y) * sy_); }
+    std::int64_t cx(double x) const { return index((x - lo_.x) / cell_); }
+    std::int64_t cy(double y) const { return index((y - lo_.y) / cell_); }
+    /// The lower x of column c.
+    double column_x(std::int64_t c) const { return lo_.x + static_cast<double>(c) * cell_; }
+    static std::uint64_t key(std::int64_t x, std::int64_t y) {
+        return (static_cast<std::uint64_t>(x) << 32) | static_cast<std::uint64_t>(y);
+    }
 
 private:
-    std::uint32_t clamp(double t) const {
-        if (!(t > 0.0)) return 0;
-        const double c = std::floor(t);
-        return c >= side_ - 1 ? side_ - 1 : static_cast<std::uint32_t>(c);
+    static std::int64_t index(double t) {
+        if (!(t > 0.0)) return 0;  // also NaN from overflowing extents
+        return static_cast<std::int64_t>(std::floor(std::min(t, kMaxCellIndex)));
     }
-    Point2 lo_, hi_;
-    std::uint32_t side_ = 1;
-    double sx_ = 0.0, sy_ = 0.0;
+    Point2 lo_;
+    double cell_ = 1.0;
 };
 
 /// Does point p lie on the open segment a-b? Exact.
@@ -76,33 +82,52 @@ bool on_open_segment(Point2 a, Point2 b, Point2 p) {
 /// Every (edge, point) with the point on the edge's interior.
 std::vector<OnEdge> find_points_on_edges(const std::vector<Point2>& pts,
                                          const std::vector<Edge>& edges) {
-    const Grid grid(pts);
-    const std::uint32_t side = grid.side();
-    const std::size_t cells = static_cast<std::size_t>(side) * side;
-    std::vector<std::uint32_t> start(cells + 1, 0);
-    auto each_cell = [&](const Edge& e, auto&& f) {
-        const Point2 a = pts[e.a], b = pts[e.b];
-        const std::uint32_t x0 = grid.cx(std::min(a.x, b.x)), x1 = grid.cx(std::max(a.x, b.x));
-        const std::uint32_t y0 = grid.cy(std::min(a.y, b.y)), y1 = grid.cy(std::max(a.y, b.y));
-        for (std::uint32_t y = y0; y <= y1; ++y)
-            for (std::uint32_t x = x0; x <= x1; ++x) f(static_cast<std::size_t>(y) * side + x);
-    };
-    for (const Edge& e : edges) each_cell(e, [&](std::size_t c) { ++start[c + 1]; });
-    for (std::size_t c = 0; c < cells; ++c) start[c + 1] += start[c];
-    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1), item(start.back());
-    for (std::uint32_t i = 0; i < edges.size(); ++i)
-        each_cell(edges[i], [&](std::size_t c) { item[fill[c]++] = i; });
+    double total = 0.0;
+    for (const Edge& e : edges) total += std::hypot(pts[e.b].x - pts[e.a].x, pts[e.b].y - pts[e.a].y);
+    // Cells one mean edge long, but no larger than the bounding box split
+    // into about sqrt(n) x sqrt(n) cells (many long edges, e.g. nested rings).
+    Box2 box;
+    for (const Point2 p : pts) box.add(p);
+    const double split = std::max(box.width(), box.height()) / std::sqrt(static_cast<double>(pts.size()));
+    const double mean = edges.empty() ? 1.0 : total / static_cast<double>(edges.size());
+    const Grid grid(pts, split > 0.0 ? std::min(mean, split) : mean);
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> cells;  // (cell key, edge)
+    for (std::uint32_t i = 0; i < edges.size(); ++i) {
+        Point2 a = pts[edges[i].a], b = pts[edges[i].b];
+        if (b.x < a.x) std::swap(a, b);
+        const std::int64_t c0 = grid.cx(a.x), c1 = grid.cx(b.x);
+        for (std::int64_t c = c0; c <= c1; ++c) {
+            // The edge's y-range within column c (rounded; one cell of margin).
+            double ya = a.y, yb = b.y;
+            if (b.x > a.x) {
+                const double xl = std::max(a.x, grid.column_x(c)), xr = std::min(b.x, grid.column_x(c + 1));
+                const double slope = (b.y - a.y) / (b.x - a.x);
+                ya = a.y + slope * (xl - a.x);
+                yb = a.y + slope * (xr - a.x);
+            }
+            const std::int64_t r0 = grid.cy(std::min(ya, yb)), r1 = grid.cy(std::max(ya, yb));
+            for (std::int64_t r = std::max<std::int64_t>(r0 - 1, 0); r <= r1 + 1; ++r)
+                cells.push_back({Grid::key(c, r), i});
+        }
+    }
+    std::sort(cells.begin(), cells.end());
     std::vector<OnEdge> found;
     for (std::uint32_t p = 0; p < pts.size(); ++p) {
-        const std::size_t c = static_cast<std::size_t>(grid.cy(pts[p].y)) * side + grid.cx(pts[p].x);
-        for (std::uint32_t k = start[c]; k < start[c + 1]; ++k) {
-            const Edge& e = edges[item[k]];
-            if (on_open_segment(pts[e.a], pts[e.b], pts[p])) found.push_back({item[k], p});
+        const std::uint64_t k = Grid::key(grid.cx(pts[p].x), grid.cy(pts[p].y));
+        auto it = std::lower_bound(cells.begin(), cells.end(), std::make_pair(k, std::uint32_t{0}));
+        for (; it != cells.end() && it->first == k; ++it) {
+            const Edge& e = edges[it->second];
+            if (on_open_segment(pts[e.a], pts[e.b], pts[p])) found.push_back({it->second, p});
         }
     }
     std::sort(found.begin(), found.end(), [](const OnEdge& x, const OnEdge& y) {
         return x.edge != y.edge ? x.edge < y.edge : x.point < y.point;
     });
+    found.erase(std::unique(found.begin(), found.end(),
+                            [](const OnEdge& x, const OnEdge& y) {
+                                return x.edge == y.edge && x.point == y.point;
+                            }),
+                found.end());
     return found;
 }
 

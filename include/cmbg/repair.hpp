@@ -12,7 +12,7 @@
 // input orientation means nothing):
 //   1. the planar graph: coincident vertices merged (sort), every edge split
 //      at the vertices lying on its interior (exact orient2d; candidates from
-//      a uniform grid over the slice's bounding box), and every edge piece
+//      a sparse grid of cells one mean edge long), and every edge piece
 //      kept once if it occurs an odd number of times, dropped if even (a
 //      keyhole's in-and-out cut, a spike, a shared edge of two adjacent
 //      regions: the region is the same on both sides, it is no boundary);
@@ -42,11 +42,11 @@
 // corner v (neighbours a, b) by v' changes the area by at most
 // delta * |a - b| / 2, and the moved copy stays within delta of v.
 //
-// Complexity: O(n log n) for sorting plus the grid search, which is
-// O(n + sum over edges of the grid cells their bounding boxes cover): linear
-// for the short edges of traced or sampled outlines, quadratic only for many
-// long diagonal edges. Slices without touching are left as they are after
-// the O(n log n) detection.
+// Complexity: O(n log n) — sorts, plus the grid: each edge enters the
+// cells along it (O(1 + length / mean length) of them), each point tests the
+// edges of its cell; O(n) entries in all, and few edges per cell unless many
+// edges crowd into one mean-edge-sized cell (then up to quadratic). Slices
+// without touching are left as they are after the detection.
 #pragma once
 
 #include <cstddef>
