@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "brep_internal.hpp"
+#include "cmbg/repair.hpp"
 #include "parallel.hpp"
 #include "reconstruct_internal.hpp"
 #include "validate_internal.hpp"
@@ -167,8 +168,10 @@ Result<Reconstruction> reconstruct(Stack stack, const ReconstructOptions& option
     const unsigned threads =
         options.threads ? options.threads : std::max(1u, std::thread::hardware_concurrency());
     auto t0 = Clock::now();
+    if (options.repair_touching) (void)repair_touching(stack, report.input_repairs);
     ValidationReport validation = detail::normalize_and_validate(stack, threads);
-    report.input_repairs = std::move(validation.repairs);
+    report.input_repairs.insert(report.input_repairs.end(), validation.repairs.begin(),
+                                validation.repairs.end());
     if (!validation.error.ok()) {
         result.error = validation.error;
         return result;
