@@ -181,6 +181,7 @@ Result<Reconstruction> reconstruct(Stack stack, const ReconstructOptions& option
         offset += static_cast<std::uint32_t>(slices[i].conforming.sub.points.size());
     }
     report.seconds_prepare = since(t0);
+    if (options.trace) detail::trace_slices(slices, *options.trace);  // report.hpp only
 
     // Slabs k = 0 .. n: slab k lies between slice k - 1 and slice k (virtual
     // empty slices at both ends give the end caps).

@@ -5,8 +5,10 @@
 #include <unordered_map>
 #include <vector>
 
+#include "cmbg/bg.hpp"
 #include "cmbg/forest.hpp"
 #include "cmbg/reconstruct.hpp"
+#include "cmbg/trace.hpp"
 
 namespace cmbg::detail {
 
@@ -27,6 +29,18 @@ struct SlabScratch {
     /// looked up only, never iterated.
     std::unordered_map<std::uint64_t, bool> overlap;
 };
+
+// ---- trace hooks (reconstruct_trace.cpp; called only when options.trace is set)
+
+/// Copies the prepared slices into trace.slices and sizes trace.slabs (n + 1).
+void trace_slices(const std::vector<PreparedSlice>& slices, ReconstructTrace& trace);
+/// Sorts the overlap areas a slab asked for, drops repeats, and adds the
+/// clipper's intersection region of each positive one.
+void trace_overlaps(const PreparedSlice* lo, const PreparedSlice* hi, SlabTrace& trace);
+/// The projections of the kept tetrahedra of one BG call.
+void trace_footprint(const SliceTriangulation& lower, const SliceTriangulation& upper,
+                     const SlabTetrahedra& tets, const SlabSurface& surface, std::uint32_t call,
+                     SlabTrace& trace);
 
 /// The triangles of slab (lo, hi); either may be null (a virtual empty slice).
 [[nodiscard]] Error run_slab(const PreparedSlice* lo, const PreparedSlice* hi, int lower_index,

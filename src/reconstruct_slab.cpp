@@ -103,7 +103,8 @@ std::uint64_t count_bridges(const PreparedSlice* lo, const PreparedSlice* hi, co
 /// One surfacing call: BG when both sides have contours, else a cap.
 void surface_call(const PreparedSlice* lo, const PreparedSlice* hi,
                   const std::vector<std::uint32_t>& lower, const std::vector<std::uint32_t>& upper,
-                  SlabScratch& scratch, SlabReport& report, std::vector<Tri>& out) {
+                  SlabScratch& scratch, SlabReport& report, std::vector<Tri>& out,
+                  SlabTrace* trace, std::uint32_t call_index) {
     const bool hole = (lower.empty() ? call_depth(hi, upper) : call_depth(lo, lower)) % 2 == 1;
     if (!lower.empty() && !upper.empty()) {
         ++report.bg_calls;
@@ -112,6 +113,7 @@ void surface_call(const PreparedSlice* lo, const PreparedSlice* hi,
         const SlabTetrahedra tets = build_slab_tetrahedra(a.tri, b.tri);
         const SlabSurface surf = extract_slab_surface(a.tri, b.tri, tets);
         if (report.slab_check.empty()) report.slab_check = check_slab_surface(a.tri, b.tri, surf);
+        if (trace) trace_footprint(a.tri, b.tri, tets, surf, call_index, *trace);
         report.tetrahedra += tets.tets.size();
         report.lateral_triangles += surf.lateral.size();
         report.cap_triangles += surf.caps.size();
@@ -158,19 +160,23 @@ Error run_slab(const PreparedSlice* lo, const PreparedSlice* hi, int lower_index
     const auto t0 = std::chrono::steady_clock::now();
     report.lower = lower_index;
     SlabScratch scratch;
+    SlabTrace* trace = options.trace ? &options.trace->slabs[lower_index + 1] : nullptr;
     if (lo) scratch.local_lower.assign(lo->conforming.sub.points.size(), kNone);
     if (hi) scratch.local_upper.assign(hi->conforming.sub.points.size(), kNone);
     if (options.method == Method::DirectBG) {
         const std::vector<std::uint32_t> a = all_contours(lo), b = all_contours(hi);
-        if (!a.empty() || !b.empty()) surface_call(lo, hi, a, b, scratch, report, out);
+        if (!a.empty() || !b.empty()) surface_call(lo, hi, a, b, scratch, report, out, trace, 0);
     } else {
         const SliceRegions empty_regions;
         const Forest empty_forest;
         SliceRegions lr = lo ? lo->regions : empty_regions, ur = hi ? hi->regions : empty_regions;
         if (!lo) lr.forest = &empty_forest;
         if (!hi) ur.forest = &empty_forest;
-        auto overlap = [lo, hi](std::uint32_t a, std::uint32_t b) {
-            return overlap_area(lo->polygons[a], hi->polygons[b]);
+        std::vector<OverlapTrace>* asked = trace ? &trace->overlaps : nullptr;
+        auto overlap = [lo, hi, asked](std::uint32_t a, std::uint32_t b) {
+            const double v = overlap_area(lo->polygons[a], hi->polygons[b]);
+            if (asked) asked->push_back({a, b, v, {}});  // trace only
+            return v;
         };
         MappingOptions mo;
         mo.threshold = options.threshold;
@@ -178,8 +184,10 @@ Error run_slab(const PreparedSlice* lo, const PreparedSlice* hi, int lower_index
         Result<SlabMapping> m = map_slab(lr, ur, make_overlap_oracle(overlap), mo);
         if (!m.ok()) return m.error;
         report.mapping = std::move(m.value);
-        for (const SurfacingCall& call : report.mapping.calls)
-            surface_call(lo, hi, call.lower, call.upper, scratch, report, out);
+        if (trace) trace_overlaps(lo, hi, *trace);
+        const std::vector<SurfacingCall>& calls = report.mapping.calls;
+        for (std::uint32_t c = 0; c < calls.size(); ++c)
+            surface_call(lo, hi, calls[c].lower, calls[c].upper, scratch, report, out, trace, c);
     }
     report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return Error{};

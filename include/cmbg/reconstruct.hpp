@@ -32,6 +32,8 @@
 
 namespace cmbg {
 
+struct ReconstructTrace;  // trace.hpp
+
 enum class Method : std::uint8_t {
     ContourMapBG,  ///< mapping groups decide what BG may connect (the paper)
     DirectBG,      ///< one BG call per slab over all contours (the baseline)
@@ -56,6 +58,10 @@ struct ReconstructOptions {
     double max_edge_fraction = 1.0 / 32.0;
     bool repair_pinches = true;                   ///< split pinched vertices / edges
     bool self_intersections = true;               ///< run the self-intersection test
+    /// When non-null, reconstruct() records what each slice and slab
+    /// computed into it (trace.hpp; for the HTML report). nullptr: nothing
+    /// recorded, same output either way.
+    ReconstructTrace* trace = nullptr;
 };
 
 /// What happened in one slab (between slice lower and lower + 1; lower = -1

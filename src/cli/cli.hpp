@@ -37,6 +37,7 @@ int cmd_info(Args& args);
 int cmd_reconstruct(Args& args);
 int cmd_check(Args& args);
 int cmd_groups(Args& args);
+int cmd_explain(Args& args);
 int cmd_render(Args& args);
 int cmd_slice(Args& args);
 

@@ -7,6 +7,8 @@
 #include "cmbg/mesh_io.hpp"
 #include "cmbg/reconstruct.hpp"
 #include "cmbg/render.hpp"
+#include "cmbg/report.hpp"
+#include "cmbg/trace.hpp"
 
 namespace cmbg::cli {
 namespace {
@@ -25,6 +27,8 @@ constexpr const char* kHelp =
     "  --threads N        slabs in parallel (default: all cores); same output for any N\n"
     "  --report FILE      the full report as JSON (groups, events, repairs, check, timings)\n"
     "  --png FILE         also render a picture of the result\n"
+    "  --html FILE        the teaching report: one self-contained page, every step per slab\n"
+    "  --no-timings       leave the timings out of the --html page (byte-identical pages)\n"
     "  --ply-ascii        PLY as text instead of binary\n"
     "  --no-repair        do not split pinched vertices and edges\n"
     "  --no-self-check    skip the self-intersection test\n"
@@ -48,6 +52,8 @@ int cmd_reconstruct(Args& args) {
     const double threads = number_option(args, "--threads", 0, problem);
     const std::string report_path = args.value("--report");
     const std::string png_path = args.value("--png");
+    const std::string html_path = args.value("--html");
+    const bool html_timings = !args.flag("--no-timings");
     MeshWriteOptions write_options;
     write_options.ply_ascii = args.flag("--ply-ascii");
     options.repair_pinches = !args.flag("--no-repair");
@@ -73,6 +79,8 @@ int cmd_reconstruct(Args& args) {
     }
     const bool tty = isatty(STDERR_FILENO) != 0;
     if (tty) std::fprintf(stderr, "reconstructing %s ...\r", files[0].c_str());
+    ReconstructTrace trace;  // filled only for --html
+    if (!html_path.empty()) options.trace = &trace;
     Result<Reconstruction> r = reconstruct(std::move(stack.value), options);
     if (tty) std::fprintf(stderr, "%*s\r", 60, "");
     if (!r.ok()) {
@@ -96,6 +104,16 @@ int cmd_reconstruct(Args& args) {
             std::fprintf(stderr, "%s\n", e.to_string().c_str());
             return kExitBadInput;
         }
+    if (!html_path.empty()) {
+        ReportOptions ro;
+        ro.subtitle = files[0] + " - method " + method + ", threshold " +
+                      std::to_string(options.threshold);
+        ro.timings = html_timings;
+        if (Error e = write_file(html_path, report_html(r.value, trace, ro)); !e.ok()) {
+            std::fprintf(stderr, "%s\n", e.to_string().c_str());
+            return kExitBadInput;
+        }
+    }
     std::uint64_t steiner = 0, bg_calls = 0, caps = 0, events = 0, bridges = 0;
     for (const ConformStats& c : rep.conform) steiner += c.steiner_delaunay + c.steiner_gabriel;
     for (const SlabReport& s : rep.slabs) {

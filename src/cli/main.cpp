@@ -17,6 +17,7 @@ constexpr const char* kUsage =
     "  info STACK.cnt                 slices, contours, vertices, nesting, validation\n"
     "  reconstruct STACK.cnt -o M     the closed surface (OBJ, OFF, PLY, STL by extension)\n"
     "  groups STACK.cnt               mapping groups, surfacing calls, topological events\n"
+    "  explain STACK.cnt --slab I     one slab's steps as a self-contained HTML page\n"
     "  check MESH                     B-Rep report: closed, oriented, manifold, genus\n"
     "  render MESH -o PICTURE.png     a shaded picture of a mesh\n"
     "  slice MESH -n N -o STACK.cnt   cut a closed mesh into a contour stack\n"
@@ -46,6 +47,7 @@ int main(int argc, char** argv) {
     if (cmd == "reconstruct") return cmd_reconstruct(args);
     if (cmd == "check") return cmd_check(args);
     if (cmd == "groups") return cmd_groups(args);
+    if (cmd == "explain") return cmd_explain(args);
     if (cmd == "render") return cmd_render(args);
     if (cmd == "slice") return cmd_slice(args);
     std::fprintf(stderr, "cmbg: unknown command '%s' (try cmbg --help)\n", cmd.c_str());
