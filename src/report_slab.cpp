@@ -258,7 +258,7 @@ std::string why(const SlabMapping& m, std::size_t k) {
     const double t = m.threshold;
     const bool lower_side = !g.lower.empty();
     const std::string cover =
-        s.cover == kNone ? "no opposite solid" : contour_label(s.cover, !lower_side);
+        s.cover == kNone ? "none" : contour_label(s.cover, !lower_side);
     switch (s.rule) {
         case ScreenRule::Solid:
             return g.lower.empty() || g.upper.empty() ? "a solid group against &Phi;: a cap"
@@ -266,10 +266,11 @@ std::string why(const SlabMapping& m, std::size_t k) {
         case ScreenRule::DiscardParents:
             return "the holes' parent solids are not in one solid group: dropped";
         case ScreenRule::TileHole:
-            return "hole vs &Phi;; " + cover + " covers " + fmt(s.coverage, 3) +
+            return "hole vs &Phi;; opposite solid " + cover + " covers " + fmt(s.coverage, 3) +
                    " &ge; 1 &minus; " + fmt(t, 3) + " of it: tiled on its own (0-/2-handle)";
         case ScreenRule::OneHandle:
-            return "hole vs &Phi;; best cover " + cover + " " + fmt(s.coverage, 3) + " &lt; 1 &minus; " +
+            return "hole vs &Phi;; best opposite solid: " + cover + ", coverage " +
+                   fmt(s.coverage, 3) + " &lt; 1 &minus; " +
                    fmt(t, 3) + ": dropped, the hole stays in its parent's call (1-handle)" +
                    (s.ambiguous ? "; ambiguous: coverage above the threshold" : "");
         case ScreenRule::Direct:
@@ -359,7 +360,7 @@ std::string dt_panel(const SliceTrace* s, bool lower, const Box2& box, const Rep
         const bool is_steiner = !is_interior && s->sub.is_steiner(v);
         steiner += is_steiner;
         interior += is_interior;
-        p.dot(pts[v], is_steiner || is_interior ? 2.6 : 1.6,
+        p.dot(pts[v], is_steiner || is_interior ? 2.6 : 1.0,
               is_interior ? "pt interior" : is_steiner ? "pt steiner" : "pt input");
     }
     return figure(p.finish(), "(d) conforming DT of the " + which + " slice (" +

@@ -64,7 +64,7 @@ constexpr const char* kViewerScript = R"JS(
   var canvas = document.getElementById('view3d');
   var ctx = canvas.getContext('2d');
   var V = data.v, T = data.t, slab = data.slab, group = data.group;
-  var yaw = 0.6, pitch = -1.0, zoom = 1.0, mode = 'slab';
+  var yaw = 0.6, pitch = 0.45, zoom = 1.0, mode = 'slab';
   function hue(k) { return (20 + 137.50776405 * k) % 360; }
   function colour(i) {
     var k = mode === 'slab' ? slab[i] : mode === 'group' ? group[i] : -1;

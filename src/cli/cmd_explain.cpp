@@ -75,9 +75,11 @@ int cmd_explain(Args& args) {
         return kExitBadInput;
     }
     ReportOptions ro;
-    ro.title = "cmbg explain: slab " + std::to_string(slab + 1) + " of " + files[0];
-    ro.subtitle = "slice " + std::to_string(slab) + " to slice " + std::to_string(slab + 1) +
-                  "; method " + method + ", threshold " + std::to_string(options.threshold);
+    char threshold[32];
+    std::snprintf(threshold, sizeof threshold, "%g", options.threshold);
+    ro.title = "cmbg explain: slice " + std::to_string(slab) + " to slice " +
+               std::to_string(slab + 1) + " of " + files[0];
+    ro.subtitle = "method " + method + ", threshold " + threshold;
     ro.slab = static_cast<int>(slab);
     ro.timings = timings;
     const std::string page = report_html(r.value, trace, ro);

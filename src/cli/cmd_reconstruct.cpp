@@ -106,8 +106,9 @@ int cmd_reconstruct(Args& args) {
         }
     if (!html_path.empty()) {
         ReportOptions ro;
-        ro.subtitle = files[0] + " - method " + method + ", threshold " +
-                      std::to_string(options.threshold);
+        char threshold[32];
+        std::snprintf(threshold, sizeof threshold, "%g", options.threshold);
+        ro.subtitle = files[0] + " - method " + method + ", threshold " + threshold;
         ro.timings = html_timings;
         if (Error e = write_file(html_path, report_html(r.value, trace, ro)); !e.ok()) {
             std::fprintf(stderr, "%s\n", e.to_string().c_str());
