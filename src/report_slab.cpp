@@ -400,7 +400,8 @@ std::string footprint_panel(const SlabView& v, const Box2& box, const ReportOpti
     if (v.trace->tetrahedra == 0) return "<p>No BG call in this slab (caps only).</p>";
     SvgPanel p(box, "panel footprint");
     static constexpr const char* kKind[3] = {"t1", "t2", "t12"};
-    for (int kind = 0; kind < 3; ++kind) {
+    // T12 first: they are the most and the largest; T1 and T2 stay visible over them.
+    for (int kind : {2, 0, 1}) {
         std::string d;
         for (const TetFootprint& f : fp)
             if (static_cast<int>(f.kind) == kind) d += p.ring_path(footprint_polygon(f));
