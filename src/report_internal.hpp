@@ -63,6 +63,7 @@ struct SlabView {
     const SliceTrace* lower = nullptr;  ///< null: the virtual empty slice
     const SliceTrace* upper = nullptr;
     int lower_index = -1, upper_index = 0;
+    bool over_budget = false;           ///< the page's DT budget is spent: no DT / footprint
 };
 
 /// The <section> of one slab.

@@ -111,6 +111,7 @@ std::string report_html(const Reconstruction& r, const ReconstructTrace& trace,
     }
     page += "&middot; <a href=\"#mesh\">3D</a> &middot; <a href=\"#reeb\">Reeb graph</a> &middot; "
             "<a href=\"#check\">check</a></p></nav>\n";
+    std::size_t drawn_dt_vertices = 0;
     for (int k = 0; k <= n; ++k) {
         if (o.slab != kAllSlabs && o.slab != k - 1) continue;
         detail::SlabView v;
@@ -121,6 +122,11 @@ std::string report_html(const Reconstruction& r, const ReconstructTrace& trace,
         v.upper = k < n ? &trace.slices[static_cast<std::size_t>(k)] : nullptr;
         v.lower_index = k - 1;
         v.upper_index = k;
+        std::size_t dt_vertices = 0;
+        for (const SliceTrace* s : {v.lower, v.upper})
+            if (s && s->sub.points.size() <= o.max_dt_vertices) dt_vertices += s->sub.points.size();
+        v.over_budget = drawn_dt_vertices + dt_vertices > o.max_page_dt_vertices;
+        if (!v.over_budget) drawn_dt_vertices += dt_vertices;
         page += detail::slab_section(v, o);
     }
     page += detail::mesh_view(r, trace, o);

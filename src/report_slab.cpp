@@ -450,9 +450,15 @@ std::string slab_section(const SlabView& v, const ReportOptions& o) {
         out += groups_panel(v, box, false);
         out += groups_panel(v, box, true);
     }
-    out += dt_panel(v.lower, true, box, o);
-    out += dt_panel(v.upper, false, box, o);
-    out += footprint_panel(v, box, o);
+    if (v.over_budget) {
+        out += "<p class=\"skipped\">DTs and tetrahedra of this slab not drawn: the page "
+               "already holds " + std::to_string(o.max_page_dt_vertices) +
+               " DT vertices (ReportOptions::max_page_dt_vertices).</p>";
+    } else {
+        out += dt_panel(v.lower, true, box, o);
+        out += dt_panel(v.upper, false, box, o);
+        out += footprint_panel(v, box, o);
+    }
     out += "</div>";
     if (mapped) {
         out += "<h3>(b) overlaps, (c) screening, calls and events</h3>" + overlap_table +

@@ -175,6 +175,14 @@ TEST_CASE("report: limits leave drawings out and say so; one slab only") {
     CHECK(count(small, "not drawn") >= 2 * t.trace.slices.size());
     CHECK(small.size() < report_html(t.r, t.trace, no_timings()).size() / 3);
 
+    // A page budget of two slabs' DTs: the rest say so and draw no DT.
+    o = no_timings();
+    o.max_page_dt_vertices = t.trace.slices[0].sub.points.size() * 2 + t.trace.slices[1].sub.points.size();
+    const std::string budget = report_html(t.r, t.trace, o);
+    CHECK(check_report_html(budget) == "");
+    CHECK(count(budget, "<svg class=\"panel dt ") == 3);  // slab 0: one slice; slab 1: two
+    CHECK(count(budget, "max_page_dt_vertices") == t.trace.slices.size() + 1 - 2);
+
     o = no_timings();
     o.slab = 2;  // slices 2 and 3: report slab 3
     const std::string one = report_html(t.r, t.trace, o);

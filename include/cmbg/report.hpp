@@ -26,8 +26,10 @@
 // summary (step (e)) and the timings.
 //
 // Size: drawings of a slice DT with more than max_dt_vertices vertices, of
-// more than max_footprint kept tetrahedra, and meshes with more than
-// max_mesh_triangles triangles are left out, and the page says so.
+// more than max_footprint kept tetrahedra, meshes with more than
+// max_mesh_triangles triangles, and the DT and footprint drawings of the
+// slabs after max_page_dt_vertices drawn DT vertices are left out, and the
+// page says so.
 // Output is deterministic (fixed number formatting, no maps iterated by
 // address) except the timing numbers, which ReportOptions::timings omits.
 #pragma once
@@ -46,6 +48,9 @@ inline constexpr int kAllSlabs = -2;
 inline constexpr std::size_t kReportMaxDtVertices = 4000;
 inline constexpr std::size_t kReportMaxFootprint = 20000;
 inline constexpr std::size_t kReportMaxMeshTriangles = 60000;
+/// Slice-DT vertices drawn over the whole page; later slabs skip their DT
+/// and footprint drawings (long stacks stay a few megabytes).
+inline constexpr std::size_t kReportMaxPageDtVertices = 200000;
 
 struct ReportOptions {
     std::string title = "cmbg reconstruction";
@@ -56,6 +61,7 @@ struct ReportOptions {
     std::size_t max_dt_vertices = kReportMaxDtVertices;
     std::size_t max_footprint = kReportMaxFootprint;
     std::size_t max_mesh_triangles = kReportMaxMeshTriangles;
+    std::size_t max_page_dt_vertices = kReportMaxPageDtVertices;
 };
 
 /// The HTML page for a reconstruction and the trace of the same run.
