@@ -16,6 +16,11 @@ constexpr double kTreeTopPx = 40.0;
 constexpr double kTreeNodePx = 11.0;
 /// Voronoi rays are drawn this many world-box diagonals long.
 constexpr double kRayLengthDiagonals = 2.0;
+/// Dot radii (px): input vertices small (contours are dense), added points larger.
+constexpr double kInputDotPx = 1.0;
+constexpr double kAddedDotPx = 2.6;
+/// Text baseline offset (px) that centres a tree label in its node.
+constexpr double kTreeLabelBaselinePx = 4.0;
 
 /// The ids of contour c's ring.
 const std::uint32_t* ring_ids(const SliceTrace& s, std::uint32_t c, std::size_t& n) {
@@ -155,7 +160,7 @@ void draw_forest(std::string& out, const SliceTrace* s, bool lower, double x0, d
                (solid ? " solid" : " hole") + "\" cx=\"" + fmt(X(c)) + "\" cy=\"" + fmt(Y(c)) +
                "\" r=\"" + fmt(kTreeNodePx) + "\"/>";
         out += "<text class=\"tree-lab" + std::string(solid ? " solid" : "") + "\" x=\"" +
-               fmt(X(c)) + "\" y=\"" + fmt(Y(c) + 4) + "\">" + contour_label(c, lower) + "</text>";
+               fmt(X(c)) + "\" y=\"" + fmt(Y(c) + kTreeLabelBaselinePx) + "\">" + contour_label(c, lower) + "</text>";
     }
 }
 
@@ -360,7 +365,7 @@ std::string dt_panel(const SliceTrace* s, bool lower, const Box2& box, const Rep
         const bool is_steiner = !is_interior && s->sub.is_steiner(v);
         steiner += is_steiner;
         interior += is_interior;
-        p.dot(pts[v], is_steiner || is_interior ? 2.6 : 1.0,
+        p.dot(pts[v], is_steiner || is_interior ? kAddedDotPx : kInputDotPx,
               is_interior ? "pt interior" : is_steiner ? "pt steiner" : "pt input");
     }
     return figure(p.finish(), "(d) conforming DT of the " + which + " slice (" +
@@ -370,7 +375,8 @@ std::string dt_panel(const SliceTrace* s, bool lower, const Box2& box, const Rep
                                   " interior points green), Voronoi dual dashed");
 }
 
-/// The points of a footprint in drawing order (around their centroid).
+/// The points of a footprint in drawing order (by angle around their
+/// centroid: constructed for drawing only, no decision of the algorithm).
 std::vector<Point2> footprint_polygon(const TetFootprint& f) {
     std::vector<Point2> pts;
     if (f.kind == TetKind::T1) pts = {f.points[0], f.points[1], f.points[2]};

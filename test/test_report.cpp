@@ -161,6 +161,32 @@ TEST_CASE("report: the 3D view carries every mesh triangle, tagged by slab") {
     CHECK(page.find("<canvas id=\"view3d\"") != std::string::npos);
 }
 
+TEST_CASE("report: the direct-BG baseline traces one call per slab and no groups") {
+    const Stack stack = demo();
+    ReconstructOptions plain;
+    plain.method = Method::DirectBG;
+    plain.threads = 1;
+    Result<Reconstruction> a = reconstruct(stack, plain);
+    REQUIRE(a.ok());
+    ReconstructTrace trace;
+    ReconstructOptions traced = plain;
+    traced.trace = &trace;
+    Result<Reconstruction> b = reconstruct(stack, traced);
+    REQUIRE(b.ok());
+    CHECK(a.value.mesh.triangles == b.value.mesh.triangles);
+    const std::string page = report_html(b.value, trace, no_timings());
+    CHECK(check_report_html(page) == "");
+    CHECK(count(page, "<g class=\"group") == 0);
+    for (std::size_t k = 1; k < stack.slices.size(); ++k) {
+        CAPTURE(k);
+        CHECK(trace.slabs[k].tetrahedra == b.value.report.slabs[k].tetrahedra);
+        CHECK(!trace.slabs[k].footprint.empty());
+        CHECK(std::all_of(trace.slabs[k].footprint.begin(), trace.slabs[k].footprint.end(),
+                          [](const TetFootprint& f) { return f.call == 0; }));
+        CHECK(count(section(page, k), "<svg class=\"panel footprint") == 1);
+    }
+}
+
 TEST_CASE("report: limits leave drawings out and say so; one slab only") {
     const Traced t = run(demo());
     ReportOptions o = no_timings();
