@@ -187,6 +187,7 @@ Result<Reconstruction> reconstruct(Stack stack, const ReconstructOptions& option
     }
     const std::size_t n = stack.slices.size();
     report.seconds_prepare = since(t0);
+    if (options.trace) detail::trace_slices(slices, *options.trace);  // report.hpp only
 
     // The stream. Slab k = 0 .. n lies between slice k - 1 and slice k
     // (virtual empty slices at both ends give the end caps); slice i is

@@ -32,6 +32,8 @@
 
 namespace cmbg {
 
+struct ReconstructTrace;  // trace.hpp
+
 enum class Method : std::uint8_t {
     ContourMapBG,  ///< mapping groups decide what BG may connect (the paper)
     DirectBG,      ///< one BG call per slab over all contours (the baseline)
@@ -60,6 +62,10 @@ struct ReconstructOptions {
     /// corner) into simple, non-touching ones before validation
     /// (repair_touching, repair.hpp); each change is in input_repairs.
     bool repair_touching = false;
+    /// When non-null, reconstruct() records what each slice and slab
+    /// computed into it (trace.hpp; for the HTML report). nullptr: nothing
+    /// recorded, same output either way.
+    ReconstructTrace* trace = nullptr;
 };
 
 /// What happened in one slab (between slice lower and lower + 1; lower = -1
