@@ -87,10 +87,9 @@ int cmd_explain(Args& args) {
         std::fwrite(page.data(), 1, page.size(), stdout);
         return kExitOk;
     }
-    if (Error e = write_file(out, page); !e.ok()) {
-        std::fprintf(stderr, "%s\n", e.to_string().c_str());
-        return kExitBadInput;
-    }
+    OutputFiles outputs;  // temporary file + rename: nothing partial on failure
+    outputs.add(out, page);
+    if (const int code = write_outputs(outputs); code != kExitOk) return code;
     std::printf("wrote %s\n", out.c_str());
     return kExitOk;
 }

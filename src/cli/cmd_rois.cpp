@@ -137,7 +137,9 @@ int reconstruct_all_rois(const std::string& path, const std::string& dir, const 
             continue;
         }
         const std::string out = prefix + roi_file_stem(roi) + "." + format;
-        if (Error e = write_mesh_file(out, r.value.mesh, write_options); !e.ok()) {
+        OutputFiles outputs;  // temporary file + rename: nothing partial on failure
+        outputs.add(out, write_mesh(r.value.mesh, mesh_format_for_path(out).value, write_options));
+        if (Error e = outputs.commit(); !e.ok()) {
             std::printf("%s: FAILED: %s\n", label.c_str(), e.to_string().c_str());
             ++failed;
             continue;
