@@ -16,6 +16,11 @@
 // the tube of empty space (the hole); its triangles are reversed so that the
 // normals of the final mesh point out of the solid.
 //
+// Streaming: slice i is needed only by slabs i and i + 1, so slices are
+// prepared in chunks while the slabs of the previous chunk run, and dropped
+// (all but their subdivided points) once both their slabs are done; peak
+// memory is a few chunks of slices plus the output, not every slice's DT.
+//
 // The library call does no I/O, throws nothing, keeps no global state; the
 // result is the same bytes whatever the thread count.
 #pragma once
@@ -89,6 +94,8 @@ struct ReconstructReport {
     std::uint64_t cancelled_caps = 0;
     RepairReport pinch_repairs;
     MeshReport mesh;                    ///< check() of the written mesh
+    /// Wall seconds per stage. Preparing slices and running slabs overlap
+    /// (the stream): their shared wall time is split by their summed task times.
     double seconds_prepare = 0.0, seconds_slabs = 0.0, seconds_assemble = 0.0,
            seconds_check = 0.0;
 };
