@@ -68,6 +68,7 @@ Error prepare_slice(Slice& slice, int index, const ReconstructOptions& options,
     Result<ConformingSlice> conf = subdivide_slice(slice, index, co);
     if (!conf.ok()) return conf.error;
     out.conforming = std::move(conf.value);
+    if (options.trace) detail::trace_slice(out, options.trace->slices[static_cast<std::size_t>(index)]);
     // The slabs triangulate subsets of the slice (triangulate_subset); the
     // whole slice's DT is not used again.
     out.conforming.dt = Triangulation{};
@@ -187,7 +188,7 @@ Result<Reconstruction> reconstruct(Stack stack, const ReconstructOptions& option
     }
     const std::size_t n = stack.slices.size();
     report.seconds_prepare = since(t0);
-    if (options.trace) detail::trace_slices(slices, *options.trace);  // report.hpp only
+    if (options.trace) detail::trace_begin(n, *options.trace);  // report.hpp only
 
     // The stream. Slab k = 0 .. n lies between slice k - 1 and slice k
     // (virtual empty slices at both ends give the end caps); slice i is

@@ -32,8 +32,10 @@ struct SlabScratch {
 
 // ---- trace hooks (reconstruct_trace.cpp; called only when options.trace is set)
 
-/// Copies the prepared slices into trace.slices and sizes trace.slabs (n + 1).
-void trace_slices(const std::vector<PreparedSlice>& slices, ReconstructTrace& trace);
+/// Sizes trace.slices (n) and trace.slabs (n + 1) before the stream starts.
+void trace_begin(std::size_t slice_count, ReconstructTrace& trace);
+/// Copies one prepared slice (with its whole-slice DT) into its slot.
+void trace_slice(const PreparedSlice& slice, SliceTrace& trace);
 /// Sorts the overlap areas a slab asked for, drops repeats, and adds the
 /// clipper's intersection region of each positive one.
 void trace_overlaps(const PreparedSlice* lo, const PreparedSlice* hi, SlabTrace& trace);

@@ -8,21 +8,20 @@
 
 namespace cmbg::detail {
 
-void trace_slices(const std::vector<PreparedSlice>& slices, ReconstructTrace& trace) {
-    trace.slices.assign(slices.size(), SliceTrace{});
-    trace.slabs.assign(slices.size() + 1, SlabTrace{});
-    for (std::size_t i = 0; i < slices.size(); ++i) {
-        const PreparedSlice& p = slices[i];
-        SliceTrace& t = trace.slices[i];
-        t.z = p.slice->z;
-        t.sub = p.conforming.sub;
-        t.dt = p.conforming.dt;
-        for (const ForestNode& node : p.forest.nodes) {
-            t.parent.push_back(node.parent);
-            t.depth.push_back(node.depth);
-        }
-        t.area = p.regions.area;
+void trace_begin(std::size_t slice_count, ReconstructTrace& trace) {
+    trace.slices.assign(slice_count, SliceTrace{});
+    trace.slabs.assign(slice_count + 1, SlabTrace{});
+}
+
+void trace_slice(const PreparedSlice& p, SliceTrace& t) {
+    t.z = p.slice->z;
+    t.sub = p.conforming.sub;
+    t.dt = p.conforming.dt;
+    for (const ForestNode& node : p.forest.nodes) {
+        t.parent.push_back(node.parent);
+        t.depth.push_back(node.depth);
     }
+    t.area = p.regions.area;
 }
 
 void trace_overlaps(const PreparedSlice* lo, const PreparedSlice* hi, SlabTrace& trace) {
