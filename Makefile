@@ -3,6 +3,7 @@
 #   make                 build/libcmbg.a and build/cmbg
 #   make test            build and run the doctest suite (installs doctest-dev if it can)
 #   make bench           build and run the benchmarks, one table
+#   make test-browser    open the HTML teaching report in headless Chromium
 #   make demo            reconstruct the bundled stack fixtures/demo.cnt (mesh, picture, check)
 #   make check-noexcept  compile the library with -fno-exceptions -fno-rtti
 #   make check-install   compile docs/embed_example.cpp against a staged install (pkg-config)
@@ -47,7 +48,7 @@ TESTBIN := $(BUILD)/cmbg_tests
 
 DOCTEST_HEADER ?= /usr/include/doctest/doctest.h
 
-.PHONY: all test bench demo check-noexcept check-install install clean doctest
+.PHONY: all test test-browser bench demo check-noexcept check-install install clean doctest
 all: $(LIB) $(CLI)
 
 $(BUILD)/obj/%.o: %.cpp
@@ -95,6 +96,11 @@ $(BUILD)/bench/%: bench/%.cpp $(LIB) bench/bench_util.hpp
 bench: $(BENCH_BIN)
 	@printf '| stage | case | n | metric | value | note |\n|---|---|---|---|---|---|\n'
 	@for b in $(BENCH_BIN); do $$b || exit 1; done
+
+# The teaching report opened in headless Chromium (test/browser/run.sh
+# installs Debian's chromium when it can, else skips with a message).
+test-browser: $(CLI)
+	BUILD=$(BUILD) bash test/browser/run.sh
 
 # The main job on the bundled stack: reconstruct it, write the mesh and a
 # picture, print the B-Rep check (exit status 0 only for a valid solid).
