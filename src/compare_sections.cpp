@@ -57,9 +57,8 @@ std::string prepare_section(const Slice& in, Section& out) {
     return "";
 }
 
-/// Area(a ∩ b) as the area of the clipper's intersection polygons. (Not
-/// overlap_area: on some real sections, e.g. the eight at 40 slices, mid-plane
-/// 3, it returns NaN where intersect() is fine — reported to the clipper's owner.)
+/// Area(a ∩ b) as the area of the clipper's intersection polygons (the same
+/// polygons the IoU is reported from; overlap_area would skip the linking).
 double overlap(const PolygonWithHoles& a, const PolygonWithHoles& b) {
     return area(intersect(a, b));
 }
