@@ -107,7 +107,7 @@ test-browser: $(CLI)
 demo: $(CLI)
 	@mkdir -p $(BUILD)/demo
 	$(CLI) info fixtures/demo.cnt
-	$(CLI) reconstruct fixtures/demo.cnt -o $(BUILD)/demo/demo.obj --report $(BUILD)/demo/report.json --png $(BUILD)/demo/demo.png
+	$(CLI) reconstruct fixtures/demo.cnt -o $(BUILD)/demo/demo.obj --report $(BUILD)/demo/report.json --png $(BUILD)/demo/demo.png --html $(BUILD)/demo/report.html
 	$(CLI) check $(BUILD)/demo/demo.obj
 
 # The library must compile for embedders who build without exceptions or RTTI.
