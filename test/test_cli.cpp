@@ -10,41 +10,17 @@
 
 #include "cmbg/io.hpp"
 
+#include "test_cli_util.hpp"
+
 namespace {
 
-struct Run {
-    int code = -1;
-    std::string out;  ///< stdout and stderr together
-};
-
-/// Runs the program with a shell-quoted argument string.
-Run cli(const std::string& args) {
-    Run r;
-    const char* exe = std::getenv("CMBG_CLI");
-    if (!exe) return r;
-    const std::string cmd = std::string(exe) + " " + args + " 2>&1";
-    FILE* p = popen(cmd.c_str(), "r");
-    if (!p) return r;
-    char buf[4096];
-    std::size_t n;
-    while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-    const int status = pclose(p);
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
-}
+using clitest::cli;
+using clitest::Run;
 
 /// A scratch path next to the program (inside the build folder).
-std::string scratch(const std::string& name) {
-    std::string dir = std::getenv("CMBG_CLI");
-    dir = dir.substr(0, dir.find_last_of('/') + 1);
-    return dir + "test_cli_" + name;
-}
+std::string scratch(const std::string& name) { return clitest::scratch("test_cli_" + name); }
 
-bool have_cli() {
-    if (std::getenv("CMBG_CLI")) return true;
-    MESSAGE("CMBG_CLI is not set (run through make test): CLI tests skipped");
-    return false;
-}
+using clitest::have_cli;
 
 }  // namespace
 

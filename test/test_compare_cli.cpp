@@ -8,27 +8,14 @@
 #include <string>
 #include <sys/wait.h>
 
+#include "test_cli_util.hpp"
+
 namespace {
 
-struct Run {
-    int code = -1;
-    std::string out;  ///< stdout and stderr together
-};
+using clitest::Run;
 
-/// Runs the program with a shell-quoted argument string (the tests run from the repository root).
-Run cmbg_run(const std::string& args) {
-    Run r;
-    const char* exe = std::getenv("CMBG_CLI");
-    if (!exe) return r;
-    FILE* p = popen((std::string(exe) + " " + args + " 2>&1").c_str(), "r");
-    if (!p) return r;
-    char buf[4096];
-    std::size_t n;
-    while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-    const int status = pclose(p);
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
-}
+/// Runs the program (the tests run from the repository root).
+Run cmbg_run(const std::string& args) { return clitest::cli(args); }
 
 }  // namespace
 

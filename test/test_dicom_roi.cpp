@@ -16,6 +16,8 @@
 #include "cmbg/reconstruct.hpp"
 #include "test_dicom_writer.hpp"
 
+#include "test_cli_util.hpp"
+
 namespace {
 
 using cmbg::ErrorCode;
@@ -41,31 +43,11 @@ cmbg::Point3 rot_x(cmbg::Point3 p, double a) {
     return {p.x, p.y * std::cos(a) - p.z * std::sin(a), p.y * std::sin(a) + p.z * std::cos(a)};
 }
 
-struct Run {
-    int code = -1;
-    std::string out;
-};
+using clitest::cli;
+using clitest::Run;
 
-/// Runs the cmbg program (CMBG_CLI) with shell-quoted arguments.
-Run cli(const std::string& args) {
-    Run r;
-    const char* exe = std::getenv("CMBG_CLI");
-    if (!exe) return r;
-    FILE* p = popen((std::string(exe) + " " + args + " 2>&1").c_str(), "r");
-    if (!p) return r;
-    char buf[4096];
-    std::size_t n;
-    while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-    const int status = pclose(p);
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
-}
-
-/// A scratch path next to the program.
-std::string scratch(const std::string& name) {
-    std::string dir = std::getenv("CMBG_CLI");
-    return dir.substr(0, dir.find_last_of('/') + 1) + "test_dicom_" + name;
-}
+/// A scratch path next to the program (inside the build folder).
+std::string scratch(const std::string& name) { return clitest::scratch("test_dicom_" + name); }
 
 /// The fetched sample, or "" (with a message) when it is not there.
 std::string sample(const char* sub) {
