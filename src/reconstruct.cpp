@@ -3,6 +3,7 @@
 #include "cmbg/reconstruct.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <chrono>
 #include <thread>
@@ -73,6 +74,40 @@ Error prepare_slice(Slice& slice, int index, const ReconstructOptions& options,
     // whole slice's DT is not used again.
     out.conforming.dt = Triangulation{};
     return Error{};
+}
+
+/// Removes the connected parts (vertices shared) of the mesh whose every
+/// triangle lies in one slice plane (its three vertices from one slice;
+/// slice_begin[i] is slice i's first global vertex id, size n + 1): closed
+/// flat double sheets that pairwise cancellation missed because the two
+/// sides were triangulated differently. A part with any lateral triangle is
+/// kept. Returns the number of triangles removed. O(V + T α).
+std::uint64_t remove_flat_parts(std::vector<Tri>& tris, const std::vector<std::uint32_t>& slice_begin) {
+    const std::uint32_t vertex_count = slice_begin.back();
+    std::vector<std::uint32_t> parent(vertex_count);
+    for (std::uint32_t v = 0; v < vertex_count; ++v) parent[v] = v;
+    auto find = [&parent](std::uint32_t v) {
+        while (parent[v] != v) v = parent[v] = parent[parent[v]];  // path halving
+        return v;
+    };
+    for (const Tri& t : tris) {
+        const std::uint32_t a = find(t[0]), b = find(t[1]), c = find(t[2]);
+        parent[b] = a;
+        parent[find(c)] = a;
+    }
+    auto slice_of = [&slice_begin](std::uint32_t v) {
+        return std::upper_bound(slice_begin.begin(), slice_begin.end(), v) - slice_begin.begin() - 1;
+    };
+    std::vector<bool> lateral(vertex_count, false);  // per root: has a lateral triangle
+    for (const Tri& t : tris) {
+        const auto s0 = slice_of(t[0]);
+        if (slice_of(t[1]) != s0 || slice_of(t[2]) != s0) lateral[find(t[0])] = true;
+    }
+    const std::size_t before = tris.size();
+    tris.erase(std::remove_if(tris.begin(), tris.end(),
+                              [&](const Tri& t) { return !lateral[find(t[0])]; }),
+               tris.end());
+    return before - tris.size();
 }
 
 /// Removes pairs of triangles with the same vertices and opposite
@@ -283,6 +318,13 @@ Result<Reconstruction> reconstruct(Stack stack, const ReconstructOptions& option
         std::vector<Tri>().swap(s);
     }
     report.cancelled_caps = cancel_opposite_pairs(tris, offset);
+    {
+        std::vector<std::uint32_t> slice_begin(n + 1, 0);
+        for (std::size_t i = 0; i < n; ++i)
+            slice_begin[i + 1] = slice_begin[i] + static_cast<std::uint32_t>(points[i].size());
+        assert(slice_begin[n] == offset);
+        report.flat_triangles = remove_flat_parts(tris, slice_begin);
+    }
     if (tris.empty()) {
         // Every region was capped from both sides and cancelled: no region
         // overlaps one of an adjacent slice (one slice only, or contours no

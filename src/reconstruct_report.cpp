@@ -52,6 +52,7 @@ std::string to_json(const ReconstructReport& r) {
     }
     j.end_array();
     j.field("cancelled_caps", r.cancelled_caps);
+    j.field("flat_triangles", r.flat_triangles);
     j.key("pinch_repairs").begin_object().field("edges_split", r.pinch_repairs.edges_split);
     j.field("edges_unpaired", r.pinch_repairs.edges_unpaired);
     j.field("vertices_split", r.pinch_repairs.vertices_split).end_object();

@@ -37,6 +37,35 @@ TEST_CASE("fuzz reconstruct: unmapped contours on two slices are an error, not a
     }
 }
 
+// fuzz_reconstruct (CI pass, merged tree), touching repair on: after the
+// repair, slice 0's region (a polygon with a hole) and slice 1's region are
+// related to nothing, so each is capped from below and from above. The caps
+// from the two sides were triangulated differently (slab 0 caps {0, 1}
+// together, slab 1 caps them one by one), did not cancel pairwise, and left
+// a closed flat double sheet of volume 0 with self-intersecting pairs: not a
+// valid solid, and no error. Fixed in src/reconstruct.cpp: closed parts whose
+// every triangle lies in one slice plane are removed (flat_triangles), so the
+// stack is the error value "defines no solid".
+TEST_CASE("fuzz reconstruct: caps of both sides on different triangulations leave no flat sheet") {
+    const std::vector<std::uint8_t> bytes = {0x02, 0x01, 0x01, 0xff, 0xff, 0xff, 0xff, 0xff,
+                                             0xff, 0xff, 0xff, 0x22, 0x21, 0x01, 0x01, 0x60,
+                                             0x01, 0x11, 0xff, 0x00, 0x63, 0xff, 0x22, 0x21};
+    fuzz::ByteReader in(bytes.data(), bytes.size());
+    const std::uint8_t flags = in.next();
+    cmbg::Stack stack = fuzz::decode_stack(in);
+    REQUIRE(stack.slices.size() == 2);
+    cmbg::ReconstructOptions options;
+    options.threads = 1;
+    options.repair_touching = (flags & 2) != 0;
+    const cmbg::Result<cmbg::Reconstruction> r = cmbg::reconstruct(stack, options);
+    if (r.ok()) {
+        CHECK_MESSAGE(r.value.report.mesh.is_valid_solid(), "accepted input gave an invalid mesh");
+    } else {
+        CHECK(r.error.code == cmbg::ErrorCode::Unsupported);
+        CHECK(r.error.to_string().find("no solid") != std::string::npos);
+    }
+}
+
 // The same cause in its simplest form: one slice only.
 TEST_CASE("fuzz reconstruct: a single slice is an error value") {
     const cmbg::Result<cmbg::Stack> s = cmbg::read_cnt("s 1\nv 3 z 0\n{\n0 0\n1 0\n0 1\n}\n");

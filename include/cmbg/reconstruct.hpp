@@ -102,6 +102,11 @@ struct ReconstructReport {
     /// region that neither the slab below nor the one above fills (a region
     /// of zero thickness). Such parts drop out of the cross-section.
     std::uint64_t cancelled_caps = 0;
+    /// Triangles removed as closed flat pieces: connected parts (through
+    /// shared vertices) with every triangle in one slice plane. They are caps
+    /// of a region from both sides that were built on different
+    /// triangulations, so they did not cancel pairwise; zero volume either way.
+    std::uint64_t flat_triangles = 0;
     RepairReport pinch_repairs;
     MeshReport mesh;                    ///< check() of the written mesh
     /// Wall seconds per stage. Preparing slices and running slabs overlap
