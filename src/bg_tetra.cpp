@@ -185,15 +185,15 @@ public:
         seed();
         // Depth first (newest tetrahedron first): consecutive wraps stay next
         // to each other, where breadth first jumps around a growing ring.
-        std::vector<std::uint32_t> todo{0};
-        while (!todo.empty()) {
-            const std::uint32_t i = todo.back();
-            todo.pop_back();
+        std::vector<std::uint32_t> open_tets{0};  // tetrahedra whose faces are not all linked yet
+        while (!open_tets.empty()) {
+            const std::uint32_t i = open_tets.back();
+            open_tets.pop_back();
             for (int f = 0; f < 4; ++f) {
                 if (out_.tets[i].nbr[f] != kNone) continue;
                 const std::size_t before = out_.tets.size();
                 wrap(i, f);
-                if (out_.tets.size() > before) todo.push_back(static_cast<std::uint32_t>(before));
+                if (out_.tets.size() > before) open_tets.push_back(static_cast<std::uint32_t>(before));
             }
         }
         // Back to the caller's vertex ids.

@@ -15,6 +15,8 @@
 
 #include "cmbg/io.hpp"
 
+#include "test_cli_util.hpp"
+
 namespace {
 
 constexpr const char* kTablePath = "docs/BAD_INPUT.md";
@@ -74,16 +76,8 @@ struct Run {
 
 /// Runs "cmbg ARGS" with stdout discarded, capturing stderr.
 Run run_stderr(const std::string& exe, const std::string& args) {
-    Run r;
-    const std::string cmd = exe + " " + args + " 2>&1 >/dev/null";
-    FILE* p = popen(cmd.c_str(), "r");
-    if (!p) return r;
-    char buf[4096];
-    std::size_t n;
-    while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.err.append(buf, n);
-    const int status = pclose(p);
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
+    const clitest::Run r = clitest::shell(exe + " " + args + " 2>&1 >/dev/null");
+    return Run{r.code, r.out};
 }
 
 /// Names in a directory (without . and ..).

@@ -17,13 +17,10 @@ struct Run {
     std::string out;  ///< stdout and stderr together
 };
 
-/// Runs the program with a shell-quoted argument string (tests run from the
-/// repository root); code -1 when CMBG_CLI is unset or the shell failed.
-inline Run cli(const std::string& args) {
+/// Runs a shell command line; out is what it writes to stdout.
+inline Run shell(const std::string& command) {
     Run r;
-    const char* exe = std::getenv("CMBG_CLI");
-    if (!exe) return r;
-    FILE* p = popen((std::string(exe) + " " + args + " 2>&1").c_str(), "r");
+    FILE* p = popen(command.c_str(), "r");
     if (!p) return r;
     char buf[4096];
     std::size_t n;
@@ -31,6 +28,14 @@ inline Run cli(const std::string& args) {
     const int status = pclose(p);
     r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     return r;
+}
+
+/// Runs the program with a shell-quoted argument string (tests run from the
+/// repository root); code -1 when CMBG_CLI is unset or the shell failed.
+inline Run cli(const std::string& args) {
+    const char* exe = std::getenv("CMBG_CLI");
+    if (!exe) return Run{};
+    return shell(std::string(exe) + " " + args + " 2>&1");
 }
 
 /// A scratch path next to the program (inside the build folder).
