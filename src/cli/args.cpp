@@ -62,6 +62,13 @@ double number_option(Args& args, const std::string& name, double fallback, std::
     return x;
 }
 
+Method method_option(Args& args, std::string& name, std::string& problem) {
+    name = args.value("--method", "cmbg");
+    if (name == "bg") return Method::DirectBG;
+    if (name != "cmbg" && problem.empty()) problem = "--method must be cmbg or bg, got '" + name + "'";
+    return Method::ContourMapBG;
+}
+
 int usage_error(const std::string& cmd, const std::string& message) {
     std::fprintf(stderr, "cmbg %s: %s (try cmbg %s --help)\n", cmd.c_str(), message.c_str(),
                  cmd.c_str());

@@ -71,6 +71,10 @@ inline constexpr int kExitInvalidResult = 3;
 /// Parses a number option; on failure sets problem and returns fallback.
 double number_option(Args& args, const std::string& name, double fallback, std::string& problem);
 
+/// --method cmbg|bg (default cmbg): the method, its name in `name`; on an
+/// unknown name sets problem and returns ContourMapBG.
+Method method_option(Args& args, std::string& name, std::string& problem);
+
 /// Prints "cmbg <cmd>: <message>" to stderr and returns kExitUsage.
 int usage_error(const std::string& cmd, const std::string& message);
 

@@ -40,7 +40,8 @@ int cmd_explain(Args& args) {
     ReconstructOptions options;
     std::string problem;
     const std::string out = args.value("-o");
-    const std::string method = args.value("--method", "cmbg");
+    std::string method;
+    options.method = method_option(args, method, problem);
     options.threshold = number_option(args, "--threshold", options.threshold, problem);
     const std::string slab_text = args.value("--slab");
     const bool timings = !args.flag("--no-timings");
@@ -49,13 +50,10 @@ int cmd_explain(Args& args) {
     if (!problem.empty()) return usage_error("explain", problem);
     if (files.size() != 1) return usage_error("explain", "expected one STACK.cnt file");
     if (slab_text.empty()) return usage_error("explain", "missing --slab I (the slab's lower slice)");
-    if (method != "cmbg" && method != "bg")
-        return usage_error("explain", "--method must be cmbg or bg, got '" + method + "'");
     char* end = nullptr;
     const long slab = std::strtol(slab_text.c_str(), &end, 10);
     if (end == slab_text.c_str() || *end != '\0')
         return usage_error("explain", "--slab must be a whole number, got '" + slab_text + "'");
-    options.method = method == "bg" ? Method::DirectBG : Method::ContourMapBG;
 
     Result<Stack> stack = read_cnt_file(files[0]);
     if (!stack.ok()) {

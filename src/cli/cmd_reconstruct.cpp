@@ -54,7 +54,8 @@ int cmd_reconstruct(Args& args) {
     ReconstructOptions options;
     std::string problem;
     const std::string out = args.value("-o");
-    const std::string method = args.value("--method", "cmbg");
+    std::string method;
+    options.method = method_option(args, method, problem);
     options.threshold = number_option(args, "--threshold", options.threshold, problem);
     const double threads = number_option(args, "--threads", 0, problem);
     const std::string report_path = args.value("--report");
@@ -74,11 +75,8 @@ int cmd_reconstruct(Args& args) {
     if (!problem.empty()) return usage_error("reconstruct", problem);
     if (files.size() != 1) return usage_error("reconstruct", "expected one STACK.cnt file");
     if (out.empty()) return usage_error("reconstruct", "missing -o OUT (the mesh to write)");
-    if (method != "cmbg" && method != "bg")
-        return usage_error("reconstruct", "--method must be cmbg or bg, got '" + method + "'");
     if (!(threads >= 0 && threads <= 1024 && threads == static_cast<unsigned>(threads)))
         return usage_error("reconstruct", "--threads must be a whole number from 0 to 1024");
-    options.method = method == "bg" ? Method::DirectBG : Method::ContourMapBG;
     options.threads = static_cast<unsigned>(threads);
     const bool dicom = is_dicom_input(files[0]);
     if ((all_rois || !roi.empty()) && !dicom)
