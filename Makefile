@@ -36,15 +36,20 @@ LIB_SRC   := $(sort $(wildcard src/*.cpp))
 CLI_SRC   := $(sort $(wildcard src/cli/*.cpp))
 TEST_SRC  := $(sort $(wildcard test/*.cpp))
 BENCH_SRC := $(sort $(wildcard bench/bench_*.cpp))
+# Oracles: slow first versions kept to check the fast ones against (tests and
+# benches link them; the library does not carry them).
+ORACLE_SRC := $(sort $(wildcard test/oracle/*.cpp))
 
 LIB_OBJ   := $(LIB_SRC:%.cpp=$(BUILD)/obj/%.o)
 CLI_OBJ   := $(CLI_SRC:%.cpp=$(BUILD)/obj/%.o)
 TEST_OBJ  := $(TEST_SRC:%.cpp=$(BUILD)/obj/%.o)
+ORACLE_OBJ := $(ORACLE_SRC:%.cpp=$(BUILD)/obj/%.o)
 BENCH_BIN := $(BENCH_SRC:bench/%.cpp=$(BUILD)/bench/%)
 
 LIB := $(BUILD)/libcmbg.a
 CLI := $(BUILD)/cmbg
 TESTBIN := $(BUILD)/cmbg_tests
+ORACLE_LIB := $(BUILD)/liboracle.a
 
 DOCTEST_HEADER ?= /usr/include/doctest/doctest.h
 
@@ -56,6 +61,11 @@ $(BUILD)/obj/%.o: %.cpp
 	$(CXX) $(ALL_CXXFLAGS) -c $< -o $@
 
 $(LIB): $(LIB_OBJ)
+	@mkdir -p $(dir $@)
+	rm -f $@
+	ar rcs $@ $^
+
+$(ORACLE_LIB): $(ORACLE_OBJ)
 	@mkdir -p $(dir $@)
 	rm -f $@
 	ar rcs $@ $^
@@ -78,8 +88,8 @@ doctest:
 	fi
 
 $(TEST_OBJ): | doctest
-$(TESTBIN): $(TEST_OBJ) $(LIB)
-	$(CXX) $(TEST_OBJ) $(LIB) $(ALL_LDFLAGS) -o $@
+$(TESTBIN): $(TEST_OBJ) $(ORACLE_LIB) $(LIB)
+	$(CXX) $(TEST_OBJ) $(ORACLE_LIB) $(LIB) $(ALL_LDFLAGS) -o $@
 
 # TEST_ARGS passes doctest options, e.g. make test TEST_ARGS='-ts=clip'.
 # The DICOM tests read two real RT-STRUCT samples fetched (not installed, not
@@ -89,9 +99,9 @@ test: $(TESTBIN) $(CLI)
 	@sh test/fetch_dicom_samples.sh "$(CMBG_DICOM_SAMPLES)"
 	CMBG_DICOM_SAMPLES="$(CMBG_DICOM_SAMPLES)" CMBG_CLI=$(CLI) $(TESTBIN) $(TEST_ARGS)
 
-$(BUILD)/bench/%: bench/%.cpp $(LIB) bench/bench_util.hpp
+$(BUILD)/bench/%: bench/%.cpp $(ORACLE_LIB) $(LIB) bench/bench_util.hpp
 	@mkdir -p $(dir $@)
-	$(CXX) $(ALL_CXXFLAGS) -O3 -DNDEBUG $< $(LIB) $(ALL_LDFLAGS) -o $@
+	$(CXX) $(ALL_CXXFLAGS) -O3 -DNDEBUG $< $(ORACLE_LIB) $(LIB) $(ALL_LDFLAGS) -o $@
 
 bench: $(BENCH_BIN)
 	@printf '| stage | case | n | metric | value | note |\n|---|---|---|---|---|---|\n'
@@ -186,4 +196,4 @@ fuzz: fuzz-build
 	      -artifact_prefix=$(FUZZ_BUILD)/findings/$$n- $(FUZZ_BUILD)/corpus/$$n fixtures/fuzz/$$n || exit 1; \
 	done
 
--include $(LIB_OBJ:.o=.d) $(CLI_OBJ:.o=.d) $(TEST_OBJ:.o=.d) $(FUZZ_LIB_OBJ:.o=.d) $(BENCH_BIN:=.d)
+-include $(LIB_OBJ:.o=.d) $(CLI_OBJ:.o=.d) $(TEST_OBJ:.o=.d) $(ORACLE_OBJ:.o=.d) $(FUZZ_LIB_OBJ:.o=.d) $(BENCH_BIN:=.d)

@@ -11,6 +11,7 @@
 #include "bench_util.hpp"
 #include "cmbg/bg.hpp"
 #include "cmbg/delaunay.hpp"
+#include "../test/oracle/bg_tetra_reference.hpp"
 
 using namespace cmbg;
 

@@ -16,6 +16,7 @@
 
 #include "cmbg/bg.hpp"
 #include "cmbg/delaunay.hpp"
+#include "oracle/bg_tetra_reference.hpp"
 #include "test_bg_util.hpp"
 #include "test_rng.hpp"
 

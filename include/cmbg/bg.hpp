@@ -91,15 +91,6 @@ struct SlabTetrahedra {
 [[nodiscard]] Point3 lifted(const SliceTriangulation& lower, const SliceTriangulation& upper,
                             std::uint32_t v);
 
-namespace detail {
-/// The first (session 1) builder, kept as the tests' oracle of
-/// build_slab_tetrahedra: the same gift-wrap, breadth first, with orient3d /
-/// insphere_sos on lifted points for every decision and a hash map for the
-/// T12. The same tetrahedra in another order (bg_tetra_reference.cpp).
-[[nodiscard]] SlabTetrahedra build_slab_tetrahedra_reference(const SliceTriangulation& lower,
-                                                             const SliceTriangulation& upper);
-}  // namespace detail
-
 }  // namespace cmbg
 
 namespace cmbg {

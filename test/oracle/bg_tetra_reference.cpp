@@ -4,7 +4,8 @@
 // insphere_sos on lifted points for every decision and a hash map from
 // (lower edge, upper edge) to the T12 tetrahedron, wrapping breadth first.
 // The same tetrahedra as build_slab_tetrahedra (the perturbed Delaunay
-// tetrahedra are unique), in another order; only the tests call it.
+// tetrahedra are unique), in another order; only the tests and bench_bg
+// call it (it is not in libcmbg.a).
 //
 //   a face with two lower vertices p1 p2 (a lower edge e) and one upper q:
 //
@@ -19,7 +20,8 @@
 #include <cassert>
 #include <unordered_map>
 
-#include "bg_internal.hpp"
+#include "bg_tetra_reference.hpp"
+#include "../../src/bg_internal.hpp"
 
 namespace cmbg {
 namespace {
