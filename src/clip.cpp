@@ -133,11 +133,13 @@ double overlap(Polys a, Polys b) {
 }  // namespace detail::clip
 
 double overlap_area(const Region& a, const Region& b) {
-    return detail::clip::overlap(view(a), view(b));
+    // Green's sum of a sliver can round below zero; an area cannot.
+    return std::max(0.0, detail::clip::overlap(view(a), view(b)));
 }
 
 double overlap_area(const PolygonWithHoles& a, const PolygonWithHoles& b) {
-    return detail::clip::overlap(view(a), view(b));
+    // Green's sum of a sliver can round below zero; an area cannot.
+    return std::max(0.0, detail::clip::overlap(view(a), view(b)));
 }
 
 std::string check_clip_result(const Region& r) {

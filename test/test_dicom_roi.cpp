@@ -4,11 +4,13 @@
 // the `cmbg rois` / `cmbg reconstruct --roi|--all-rois` commands (CMBG_CLI).
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <sys/wait.h>
+#include <utility>
 #include <vector>
 
 #include "cmbg/dicom.hpp"
@@ -101,6 +103,40 @@ TEST_CASE("dicom roi: axial slices in patient mm, file order kept, origins recor
         CHECK(p.x <= 11.25);
         CHECK((p.z == -2.5 || p.z == 0.0 || p.z == 2.5));
     }
+}
+
+TEST_CASE("dicom roi: repeated points (closing copy, consecutive duplicates) are removed and reported per slice") {
+    // Planning systems often close a contour by repeating its first point,
+    // and export repeated consecutive points; each is a repair with the
+    // slice (file order sorted by z), contour and vertex, and the volume is
+    // the box's. The duplicate sits at a different place in each slice.
+    dcmw::Roi r = box();
+    r.contours[0].points.push_back(r.contours[0].points[0]);             // z = 0: closing copy
+    r.contours[1].points.insert(r.contours[1].points.begin() + 2,
+                                r.contours[1].points[1]);                 // z = -2.5: vertex 2 repeats 1
+    r.contours[2].points.insert(r.contours[2].points.begin() + 1, r.contours[2].points[0]);
+    r.contours[2].points.push_back(r.contours[2].points[0]);             // z = 2.5: both
+    const cmbg::Result<cmbg::RoiStack> rs = cmbg::roi_to_stack(parse({r}), 0);
+    REQUIRE_MESSAGE(rs.ok(), rs.error.to_string());
+    const cmbg::Result<cmbg::Reconstruction> m = build(rs.value.stack);
+    REQUIRE_MESSAGE(m.ok(), m.error.to_string());
+    CHECK(m.value.report.mesh.is_valid_solid());
+    CHECK(m.value.report.mesh.volume == doctest::Approx(2000.0).epsilon(1e-9));
+    using Kind = cmbg::Repair::Kind;
+    std::vector<std::pair<int, Kind>> seen;
+    for (const cmbg::Repair& rep : m.value.report.input_repairs) {
+        CHECK(rep.where.contour == 0);
+        CHECK(rep.where.vertex >= 0);
+        CHECK_FALSE(rep.message.empty());
+        seen.push_back({rep.where.slice, rep.kind});
+    }
+    std::sort(seen.begin(), seen.end());
+    const std::vector<std::pair<int, Kind>> want = {{0, Kind::DuplicateVertex},
+                                                    {1, Kind::ClosingVertex},
+                                                    {2, Kind::DuplicateVertex},
+                                                    {2, Kind::ClosingVertex}};
+    CHECK(seen == want);
+    for (const cmbg::Slice& sl : rs.value.stack.slices) CHECK(sl.contours[0].points.size() >= 4);
 }
 
 TEST_CASE("dicom roi: a ring (hole in every slice) gives the ring's volume; nesting from cmbg") {

@@ -112,8 +112,9 @@ std::size_t count_kind(const std::vector<cmbg::Repair>& r, cmbg::Repair::Kind k)
 /// Repairs the slice and checks: it was rewritten, it validates, every
 /// region's area is the expected pixel count within the bound the shift
 /// allows (each of <= 2 * deg/2 moved corners per touch point changes the
-/// area by at most delta * |a - b| / 2, delta = kTouchShiftFraction * the
-/// shortest edge at the point <= kTouchShiftFraction * diam), and the nesting
+/// area by at most delta * |a - b| / 2 <= delta * diam / 2, delta =
+/// kTouchShiftFraction * the shortest edge at the point <= kTouchShiftFraction
+/// * diam, or kTouchShiftUlps ulps of the coordinates if more), and the nesting
 /// has the expected numbers of solids and holes.
 void check_repaired(cmbg::Slice slice, std::vector<double> expected_areas, std::size_t solids,
                     std::size_t holes, double diameter) {
@@ -139,7 +140,12 @@ void check_repaired(cmbg::Slice slice, std::vector<double> expected_areas, std::
     std::sort(expected_areas.begin(), expected_areas.end());
     REQUIRE(areas.size() == expected_areas.size());
     const std::size_t touches = count_kind(repairs, cmbg::Repair::Kind::TouchSeparated);
-    const double bound = static_cast<double>(touches) * 4.0 * cmbg::kTouchShiftFraction * diameter;
+    double big = 0.0;  // the largest coordinate: the shift is at least kTouchShiftUlps of its ulps
+    for (const cmbg::Contour& c : slice.contours)
+        for (const Point2& p : c.points) big = std::max({big, std::fabs(p.x), std::fabs(p.y)});
+    const double ulp = std::nextafter(big, 2.0 * big + 1.0) - big;
+    const double delta = std::max(cmbg::kTouchShiftFraction * diameter, cmbg::kTouchShiftUlps * ulp);
+    const double bound = static_cast<double>(touches) * 4.0 * delta * diameter;
     for (std::size_t i = 0; i < areas.size(); ++i) {
         CAPTURE(i);
         CHECK(std::fabs(areas[i] - expected_areas[i]) <= bound);
@@ -298,6 +304,42 @@ TEST_CASE("repair: reconstruct rejects touching by default and repairs it on req
     CHECK(r2.value.report.mesh.is_valid_solid());
     CHECK(r2.value.report.mesh.components.size() == 2);
     CHECK(r2.value.report.mesh.volume == doctest::Approx(2.0).epsilon(1e-5));
+}
+
+TEST_CASE("repair: the same repairs at tiny and huge scales and far from the origin") {
+    // The corner shift is a fraction (kTouchShiftFraction) of the shortest
+    // edge at the touch point and every decision is exact, so scaling the
+    // input by a power of two (exact) or moving it far away must give the
+    // same repairs, the same nesting and areas that scale with it.
+    const std::vector<std::string> ring = {"#####", "#...#", "#...#", "#...#", "####."};
+    const std::vector<cmbg::Contour> traced = trace(ring, Connectivity::Eight);
+    struct Placement {
+        double scale, offset;
+    };
+    for (const Placement p : {Placement{0x1p-100, 0.0}, Placement{0x1p-20, 0.0}, Placement{0x1p40, 0.0},
+                              Placement{0x1p100, 0.0}, Placement{1.0, 1e12}, Placement{0x1p-10, 1e6}}) {
+        CAPTURE(p.scale);
+        CAPTURE(p.offset);
+        std::vector<cmbg::Contour> cs = traced;
+        for (cmbg::Contour& c : cs)
+            for (Point2& q : c.points) q = {q.x * p.scale + p.offset, q.y * p.scale - p.offset};
+        check_repaired(slice_of(cs), {15.0 * p.scale * p.scale}, 1, 1, 8.0 * p.scale);
+        std::vector<cmbg::Repair> repairs;
+        cmbg::Slice s = slice_of(cs);
+        REQUIRE(cmbg::repair_touching_slice(s, 0, repairs));
+        CHECK(count_kind(repairs, cmbg::Repair::Kind::TouchSeparated) == 1);
+        cmbg::ReconstructOptions o;
+        o.threads = 1;
+        o.repair_touching = true;
+        const auto r = cmbg::reconstruct(stack_of(slice_of(cs), 3), o);
+        REQUIRE_MESSAGE(r.ok(), r.error.to_string());
+        CHECK(r.value.report.mesh.is_valid_solid());
+        REQUIRE(r.value.report.mesh.components.size() == 1);
+        CHECK(r.value.report.mesh.components[0].genus == 1);
+        // 15 pixels of side `scale`, 2 units high; within the 1e-3 of the
+        // unit-scale case above (the neck at the repaired point).
+        CHECK(r.value.report.mesh.volume == doctest::Approx(30.0 * p.scale * p.scale).epsilon(1e-3));
+    }
 }
 
 TEST_CASE("repair: every repair kind has a name") {

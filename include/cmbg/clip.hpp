@@ -83,7 +83,8 @@ namespace cmbg {
 
 /// Area(a ∩ b), computed from the selected boundary pieces (Green's
 /// theorem) without linking them into rings; equals area(intersect(a, b))
-/// up to rounding.
+/// up to rounding, and is never negative (a sliver's sum that rounds below
+/// zero is returned as 0).
 [[nodiscard]] double overlap_area(const PolygonWithHoles& a, const PolygonWithHoles& b);
 /// Area(a ∩ b) for regions.
 [[nodiscard]] double overlap_area(const Region& a, const Region& b);
