@@ -8,6 +8,11 @@
 //   * a real mesh (CGAL's femur.off, see fixtures/README.md) sliced at three
 //     densities, or, when the mesh is not at hand, the committed stacks
 //     fixtures/real/*.cnt.
+// Beside each stack, the voxel route people use instead (voxel_route.hpp:
+// rasterize every slice, marching tetrahedra; pixel = 1 and 1/2 mean
+// contour edge) is timed on the same stack, and on the sliced femur both
+// outputs are compared with the truth (Hausdorff, mean distance, IoU,
+// components, genus at up to 20 mid-planes).
 // Every (stack, threads) run happens in a fresh child process (this program
 // re-executed with --run), so the peak resident memory (getrusage
 // ru_maxrss) belongs to that one reconstruction. The child prints one line
@@ -18,8 +23,8 @@
 // growth exponents of the wall time between consecutive sizes.
 //
 // Environment: CMBG_BENCH_WRITE=out.ply writes the child's mesh (format
-// by extension) to profile the B-Rep stage alone; CMBG_BENCH_MESH=path/to/femur.off (default: extracted by the
-// Makefile's caller into build/bench/meshes, see bench/README.md);
+// by extension) to profile the B-Rep stage alone; CMBG_BENCH_MESH=path/to/femur.off
+// (default: the committed fixtures/real/femur.off);
 // CMBG_BENCH_MAX=N skips synthetic stacks above N vertices (default 10^7;
 // the largest needs several GB and a minute or two).
 #include <cinttypes>
@@ -32,6 +37,8 @@
 #include <vector>
 
 #include "bench_util.hpp"
+#include "voxel_route.hpp"
+#include "cmbg/compare.hpp"
 #include "cmbg/io.hpp"
 #include "cmbg/mesh_io.hpp"
 #include "cmbg/reconstruct.hpp"
@@ -122,7 +129,7 @@ std::uint64_t mesh_hash(const cmbg::TriangleMesh& m) {
 
 std::string mesh_path() {
     const char* env = std::getenv("CMBG_BENCH_MESH");
-    return env ? env : "build/bench/meshes/data/meshes/femur.off";
+    return env ? env : "fixtures/real/femur.off";  // CGAL's femur (fixtures/README.md)
 }
 
 /// The stack of case `name`: "syn0".."syn2", "femurN" (N planes) or a .cnt path.
@@ -173,10 +180,10 @@ int run_child(const std::string& name, unsigned threads) {
             std::fprintf(stderr, "bench_reconstruct: cannot write %s\n", out);
     const double mesh_bytes = static_cast<double>(m.vertices.size() * sizeof(m.vertices[0]) +
                                                   m.triangles.size() * sizeof(m.triangles[0]));
-    std::printf("ok %.0f %.0f %.6f %.6f %.6f %.6f %.6f %.6f %.0f %.0f %.0f %d %016" PRIx64 "\n", n,
+    std::printf("ok %.0f %.0f %.6f %.6f %.6f %.6f %.6f %.6f %.0f %.0f %.0f %d %016" PRIx64 " %zu\n", n,
                 slices, wall, cpu, rep.seconds_prepare, rep.seconds_slabs, rep.seconds_assemble,
                 rep.seconds_check, bench::peak_rss_bytes(), rss_input, mesh_bytes,
-                rep.mesh.is_valid_solid() ? 1 : 0, mesh_hash(m));
+                rep.mesh.is_valid_solid() ? 1 : 0, mesh_hash(m), m.triangles.size());
     return 0;
 }
 
@@ -184,7 +191,7 @@ int run_child(const std::string& name, unsigned threads) {
 struct Run {
     bool ok = false;
     double n = 0, slices = 0, wall = 0, cpu = 0, prepare = 0, slabs = 0, assemble = 0, check = 0,
-           rss = 0, rss_input = 0, mesh_bytes = 0;
+           rss = 0, rss_input = 0, mesh_bytes = 0, triangles = 0;
     int valid = 0;
     std::string hash, message;
 };
@@ -203,9 +210,9 @@ Run spawn(const std::string& self, const std::string& name, unsigned threads) {
     pclose(p);
     char hash[32] = {0};
     if (std::strncmp(line, "ok ", 3) == 0 &&
-        std::sscanf(line + 3, "%lf %lf %lf %lf %lf %lf %lf %lf %lf %lf %lf %d %31s", &r.n,
+        std::sscanf(line + 3, "%lf %lf %lf %lf %lf %lf %lf %lf %lf %lf %lf %d %31s %lf", &r.n,
                     &r.slices, &r.wall, &r.cpu, &r.prepare, &r.slabs, &r.assemble, &r.check,
-                    &r.rss, &r.rss_input, &r.mesh_bytes, &r.valid, hash) == 13) {
+                    &r.rss, &r.rss_input, &r.mesh_bytes, &r.valid, hash, &r.triangles) == 14) {
         r.ok = true;
         r.hash = hash;
     } else {
@@ -215,9 +222,12 @@ Run spawn(const std::string& self, const std::string& name, unsigned threads) {
     return r;
 }
 
-/// Rows of one case at 1 and 2 threads; returns the 2-thread run.
-Run measure(const std::string& self, const std::string& family, const std::string& name) {
+/// Rows of one case at 1 and 2 threads; returns the 2-thread run (and the
+/// 1-thread one in *one_out).
+Run measure(const std::string& self, const std::string& family, const std::string& name,
+            Run* one_out = nullptr) {
     const Run one = spawn(self, name, 1), two = spawn(self, name, 2);
+    if (one_out) *one_out = one;
     if (!one.ok || !two.ok) {
         bench::row("reconstruct", family + " " + name, 0, "failed", 0,
                    one.ok ? two.message : one.message);
@@ -248,6 +258,72 @@ Run measure(const std::string& self, const std::string& family, const std::strin
     bench::row("reconstruct", what, n, "peak RSS bytes/input vertex, 1 thread", one.rss / n);
     if (!two.valid) bench::row("reconstruct", what, n, "valid solid", 0, "NOT a valid solid");
     return two;
+}
+
+/// Fidelity of a mesh against the truth at up to kFidelityPlanes mid-planes
+/// between the stack's slices: Hausdorff and mean distance over the truth's
+/// diagonal, mean IoU, topology matches, components and genus.
+void fidelity_row(const std::string& stage, const std::string& what, double n,
+                  const std::string& label, const cmbg::TriangleMesh& mesh,
+                  const cmbg::TriangleMesh& truth, const cmbg::Stack& stack) {
+    constexpr std::size_t kFidelityPlanes = 20;
+    std::vector<double> heights;
+    const std::size_t gaps = stack.slices.size() > 1 ? stack.slices.size() - 1 : 0;
+    for (std::size_t k = 0; k < gaps; k += std::max<std::size_t>(1, gaps / kFidelityPlanes))
+        heights.push_back(0.5 * (stack.slices[k].z + stack.slices[k + 1].z));
+    cmbg::CompareOptions co;
+    co.self_intersections = false;
+    const cmbg::Result<cmbg::ComparisonReport> c = cmbg::compare(mesh, truth, heights, co);
+    if (!c.ok()) {
+        bench::row(stage, what, n, "fidelity, " + label, 0, c.error.message);
+        return;
+    }
+    char note[200];
+    std::snprintf(note, sizeof note,
+                  "mean distance %.2e, mean IoU %.4f, topology %u/%zu planes, %u components, genus %d (truth %u, %d)",
+                  c.value.mean_distance, c.value.mean_iou, c.value.topology_matches, c.value.planes.size(),
+                  c.value.recon.components, c.value.recon.genus, c.value.truth.components, c.value.truth.genus);
+    bench::row(stage, what, n, "fidelity, " + label + ": Hausdorff / diagonal", c.value.hausdorff, note);
+}
+
+/// The voxel route (voxel_route.hpp) on the same stack at pixel sizes of
+/// 1 and 1/2 mean contour edge: CPU seconds (one thread, best of runs),
+/// output size, whether the result is a closed oriented manifold, and the
+/// ratio to cmbg's one-thread CPU seconds.
+void voxel_rows(const std::string& name, const std::string& what, const Run& cmbg_one) {
+    cmbg::Stack stack;
+    if (!cmbg_one.ok || !load_case(name, stack)) return;
+    const double n = static_cast<double>(cmbg::vertex_count(stack));
+    // With the truth at hand (the sliced femur), both outputs are compared with it.
+    cmbg::Result<cmbg::TriangleMesh> truth_mesh;
+    const cmbg::TriangleMesh* truth = nullptr;
+    if (name.rfind("femur", 0) == 0) {
+        truth_mesh = cmbg::read_mesh_file(mesh_path());
+        if (truth_mesh.ok()) truth = &truth_mesh.value;
+    }
+    if (truth) {
+        cmbg::ReconstructOptions o;
+        o.threads = 1;
+        cmbg::Result<cmbg::Reconstruction> r = cmbg::reconstruct(stack, o);
+        if (r.ok()) fidelity_row("reconstruct", what, n, "cmbg", r.value.mesh, *truth, stack);
+    }
+    const double edge = bench::mean_edge_length(stack);
+    for (const double f : {1.0, 0.5}) {
+        bench::VoxelResult v;
+        const double cpu = bench::best_cpu([&] { v = bench::voxel_route(stack, edge * f); }, 2);
+        cmbg::CheckOptions co;
+        co.self_intersections = false;  // marching tetrahedra's surface is embedded by construction
+        const cmbg::MeshReport rep = cmbg::check(v.mesh, co);
+        char note[200];
+        std::snprintf(note, sizeof note,
+                      "pixel %.3g x mean edge: %d x %d x %d voxels, %zu triangles (cmbg: %.0f), %s; "
+                      "cmbg 1-thread cpu / this = %.3g",
+                      f, v.nx, v.ny, v.layers, v.mesh.triangles.size(), cmbg_one.triangles,
+                      rep.is_closed_manifold() && rep.is_oriented() ? "closed oriented manifold" : "NOT a closed oriented manifold",
+                      cmbg_one.cpu / cpu);
+        bench::row("voxel route", what, n, "cpu seconds (raster + marching tetrahedra)", cpu, note);
+        if (truth) fidelity_row("voxel route", what, n, "pixel " + std::to_string(f).substr(0, 3) + " x mean edge", v.mesh, *truth, stack);
+    }
 }
 
 /// Growth rows of a series of 2-thread runs.
@@ -294,7 +370,9 @@ int main(int argc, char** argv) {
             bench::row("reconstruct", "synthetic blobs", approx, "skipped", 0, "CMBG_BENCH_MAX");
             continue;
         }
-        syn.push_back(measure(exe, "synthetic blobs", "syn" + std::to_string(i)));
+        Run one;
+        syn.push_back(measure(exe, "synthetic blobs", "syn" + std::to_string(i), &one));
+        if (i < 2) voxel_rows("syn" + std::to_string(i), "synthetic blobs", one);
     }
     growth_rows("synthetic blobs", syn);
 
@@ -302,13 +380,20 @@ int main(int argc, char** argv) {
     FILE* f = std::fopen(mesh_path().c_str(), "rb");
     if (f) {
         std::fclose(f);
-        for (const char* n : {"femur20", "femur100", "femur500"})
-            real.push_back(measure(exe, "femur sliced", n));
+        for (const char* n : {"femur20", "femur100", "femur500"}) {
+            Run one;
+            real.push_back(measure(exe, "femur sliced", n, &one));
+            voxel_rows(n, "femur sliced", one);
+        }
         growth_rows("femur sliced", real);
     } else {
         for (const char* n : {"fixtures/real/pipe_z20.cnt", "fixtures/real/eight_z40.cnt",
-                              "fixtures/real/femur_z20.cnt"})
-            real.push_back(measure(exe, std::string("fixture ") + (std::strrchr(n, '/') + 1), n));
+                              "fixtures/real/femur_z20.cnt"}) {
+            Run one;
+            const std::string what = std::string("fixture ") + (std::strrchr(n, '/') + 1);
+            real.push_back(measure(exe, what, n, &one));
+            voxel_rows(n, what, one);
+        }
     }
     return 0;
 }
