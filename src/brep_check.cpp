@@ -67,18 +67,26 @@ void keep(std::vector<T>& list, const T& x) {
     if (list.size() < kReportListed) list.push_back(x);
 }
 
-/// Number of vertices equal in coordinates to a lower-indexed vertex.
+/// Number of vertices equal in coordinates to a lower-indexed vertex: the
+/// coordinates' order keys are made once and sorted as plain integers (no
+/// indirection, no key recomputed per comparison).
 std::uint32_t count_coincident(const TriangleMesh& mesh) {
-    std::vector<std::uint32_t> order(mesh.vertices.size());
-    for (std::uint32_t i = 0; i < order.size(); ++i) order[i] = i;
-    std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
-        if (detail::point_less(mesh.vertices[a], mesh.vertices[b])) return true;
-        if (detail::point_less(mesh.vertices[b], mesh.vertices[a])) return false;
-        return a < b;
-    });
+    struct Key {
+        std::uint64_t x, y, z;
+        bool operator<(const Key& o) const {
+            return x != o.x ? x < o.x : y != o.y ? y < o.y : z < o.z;
+        }
+        bool operator==(const Key& o) const { return x == o.x && y == o.y && z == o.z; }
+    };
+    std::vector<Key> keys(mesh.vertices.size());
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+        const Point3& p = mesh.vertices[i];
+        keys[i] = {detail::ordered_bits(p.x), detail::ordered_bits(p.y), detail::ordered_bits(p.z)};
+    }
+    std::sort(keys.begin(), keys.end());
     std::uint32_t n = 0;
-    for (std::size_t i = 1; i < order.size(); ++i)
-        if (detail::point_same(mesh.vertices[order[i]], mesh.vertices[order[i - 1]])) ++n;
+    for (std::size_t i = 1; i < keys.size(); ++i)
+        if (keys[i] == keys[i - 1]) ++n;
     return n;
 }
 

@@ -1,6 +1,7 @@
 // brep_internal.hpp — small helpers shared by the brep*.cpp files (not
 // installed, not part of the API): a union-find over flat indices, an
-// exact total order on coordinates, and the threaded self-intersection test.
+// exact total order on coordinates, and the threaded self-intersection test
+// with its pair test and reference.
 #pragma once
 
 #include <cstdint>
@@ -146,6 +147,20 @@ inline void corners_by_vertex(const HalfedgeMesh& hm, std::vector<std::uint32_t>
 /// report, field for field, for any thread count (brep_intersect.cpp).
 [[nodiscard]] SelfIntersectionReport find_self_intersections(const TriangleMesh& mesh,
                                                              unsigned threads);
+
+/// The exact pair test on corner positions (brep_intersect_pair.cpp): what
+/// triangles_intersect (brep.hpp) answers, for corners already loaded.
+[[nodiscard]] bool corners_intersect(const Point3 (&t)[3], const Point3 (&u)[3]);
+
+/// The straightforward pair test that triangles_intersect is checked against
+/// (brep_intersect_reference.cpp: every orient3d evaluated, no shortcuts).
+[[nodiscard]] bool triangles_intersect_reference(const TriangleMesh& mesh, std::uint32_t t,
+                                                 std::uint32_t u);
+
+/// The self-intersection report by testing all pairs of overlapping boxes
+/// with the reference pair test: O(n^2), the tests' oracle for
+/// find_self_intersections.
+[[nodiscard]] SelfIntersectionReport find_self_intersections_reference(const TriangleMesh& mesh);
 
 }  // namespace detail
 }  // namespace cmbg

@@ -9,23 +9,22 @@
 // monotone floating-point map, so closed boxes that overlap always share a
 // cell; the grid only affects speed, never the answer.
 //
-// Threads (detail::find_self_intersections): the degeneracy tests, the
-// entry fill, the sort and the pair tests run on contiguous ranges, each
-// writing only its own slots; the grid size comes from a sequential sum and
-// the cell runs are cut at run boundaries, so counts and listed pairs are the
-// same for any thread count.
+// Keys number the cells actually spanned, (i * nj + j) * nk + k, so they
+// need only log2(ni nj nk) bits; the entries are made in triangle order and
+// sorted by a stable LSD radix sort on those bits, which gives (cell,
+// triangle) order. The cell of the lowest corner of two boxes' intersection
+// is the maximum of their low cells (the cell map is monotone), kept per
+// triangle: no floor() per pair.
 //
-// Pair test, exact (orient3d, and orient2d on a coordinate-plane projection
-// for coplanar cases). Corners are shared when their coordinates are equal.
-//   - no shared corner: the closed triangles meet iff an edge of one meets
-//     the other (true in the coplanar case as well);
-//   - one shared corner v, T = (v, a, b), U = (v, c, d): they meet beyond v
-//     iff segment ab meets U or segment cd meets T. (T ∩ U is star-shaped
-//     from v; along a ray from v the shorter of the two chords ends on ab or
-//     cd inside the other triangle.)
-//   - a shared edge ab, T = (a, b, p), U = (a, b, q): beyond ab iff the two
-//     are coplanar and p, q lie on the same side of ab;
-//   - three shared corners: the same triangle twice, which counts.
+// Threads (detail::find_self_intersections): the degeneracy tests, the
+// entry fill, the radix passes (per-range histograms and scatters to offsets
+// from one prefix sum) and the pair tests run on disjoint index sets, each
+// writing only its own slots; the grid size comes from a sequential sum and
+// the cell runs are cut at run boundaries into blocks handed to whichever
+// thread is free, whose counts and pairs are merged in block order, so counts
+// and listed pairs are the same for any thread count.
+//
+// Pair test: brep_intersect_pair.cpp (exact, orient3d / orient2d).
 #include <algorithm>
 #include <cmath>
 
@@ -37,6 +36,7 @@
 namespace cmbg {
 namespace {
 
+using detail::parallel_for;
 using detail::run_ranges;
 
 /// Bits per axis of a packed cell key (3 * 21 = 63 bits).
@@ -53,143 +53,54 @@ constexpr double kMaxEntriesPerTriangle = 16.0;
 constexpr double kCellPerMeanExtent = 2.0;
 /// Found pairs kept before trimming to the kReportListed smallest.
 constexpr std::size_t kPairBuffer = 1024;
-
-/// A projection in which triangle abc keeps nonzero area (-1 if none: degenerate).
-int good_projection(const Point3& a, const Point3& b, const Point3& c) {
-    for (int drop = 2; drop >= 0; --drop)
-        if (orient2d(detail::project(a, drop), detail::project(b, drop), detail::project(c, drop)) != Sign::Zero)
-            return drop;
-    return -1;
-}
-
-/// Whether the closed segments pq and rs of the plane meet.
-bool segments_meet_2d(Point2 p, Point2 q, Point2 r, Point2 s) {
-    const Sign o1 = orient2d(p, q, r), o2 = orient2d(p, q, s);
-    const Sign o3 = orient2d(r, s, p), o4 = orient2d(r, s, q);
-    if (o1 != Sign::Zero && o1 == o2) return false;
-    if (o3 != Sign::Zero && o3 == o4) return false;
-    if (o1 != Sign::Zero || o2 != Sign::Zero) return true;  // proper or touching crossing
-    // Collinear: do the extents overlap? Compare along the dominant axis.
-    const bool use_x = std::fabs(q.x - p.x) + std::fabs(s.x - r.x) >=
-                       std::fabs(q.y - p.y) + std::fabs(s.y - r.y);
-    const double a0 = use_x ? p.x : p.y, a1 = use_x ? q.x : q.y;
-    const double b0 = use_x ? r.x : r.y, b1 = use_x ? s.x : s.y;
-    return std::max(std::min(a0, a1), std::min(b0, b1)) <= std::min(std::max(a0, a1), std::max(b0, b1));
-}
-
-/// Whether p lies in the closed triangle abc (any orientation, nonzero area).
-bool point_in_triangle_2d(Point2 p, Point2 a, Point2 b, Point2 c) {
-    const int s1 = to_int(orient2d(a, b, p)), s2 = to_int(orient2d(b, c, p)),
-              s3 = to_int(orient2d(c, a, p));
-    const bool neg = s1 < 0 || s2 < 0 || s3 < 0, pos = s1 > 0 || s2 > 0 || s3 > 0;
-    return !(neg && pos);
-}
-
-/// Whether the closed segment pq meets the closed triangle abc, all in one plane.
-bool segment_meets_triangle_coplanar(const Point3& p, const Point3& q, const Point3& a,
-                                     const Point3& b, const Point3& c) {
-    const int d = good_projection(a, b, c);
-    const Point2 p2 = detail::project(p, d), q2 = detail::project(q, d);
-    const Point2 a2 = detail::project(a, d), b2 = detail::project(b, d), c2 = detail::project(c, d);
-    return point_in_triangle_2d(p2, a2, b2, c2) || point_in_triangle_2d(q2, a2, b2, c2) ||
-           segments_meet_2d(p2, q2, a2, b2) || segments_meet_2d(p2, q2, b2, c2) ||
-           segments_meet_2d(p2, q2, c2, a2);
-}
-
-/// Whether the closed segment pq meets the closed triangle abc (nonzero area).
-bool segment_meets_triangle(const Point3& p, const Point3& q, const Point3& a, const Point3& b,
-                            const Point3& c) {
-    const Sign op = orient3d(a, b, c, p), oq = orient3d(a, b, c, q);
-    if (op != Sign::Zero && op == oq) return false;
-    if (op == Sign::Zero && oq == Sign::Zero) return segment_meets_triangle_coplanar(p, q, a, b, c);
-    // The line pq leaves the plane: it passes through the closed triangle
-    // iff it is not strictly on opposite sides of two of the edges.
-    const int s1 = to_int(orient3d(p, q, a, b)), s2 = to_int(orient3d(p, q, b, c)),
-              s3 = to_int(orient3d(p, q, c, a));
-    const bool neg = s1 < 0 || s2 < 0 || s3 < 0, pos = s1 > 0 || s2 > 0 || s3 > 0;
-    return !(neg && pos);
-}
-
-/// Whether all of q0, q1, q2 lie strictly on one side of the plane abc.
-bool strictly_one_side(const Point3& a, const Point3& b, const Point3& c, const Point3& q0,
-                       const Point3& q1, const Point3& q2) {
-    const Sign s = orient3d(a, b, c, q0);
-    return s != Sign::Zero && orient3d(a, b, c, q1) == s && orient3d(a, b, c, q2) == s;
-}
-
-/// The exact pair test on corner positions (see the file comment).
-bool pair_intersects(const Point3 (&t)[3], const Point3 (&u)[3]) {
-    int shared = 0, ti[3] = {-1, -1, -1}, uj[3] = {-1, -1, -1};
-    for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j)
-            if (detail::point_same(t[i], u[j])) {
-                ti[shared] = i;
-                uj[shared] = j;
-                ++shared;
-            }
-    if (shared >= 3) return true;
-    if (shared == 2) {
-        const Point3& a = t[ti[0]];
-        const Point3& b = t[ti[1]];
-        const Point3& p = t[3 - ti[0] - ti[1]];
-        const Point3& q = u[3 - uj[0] - uj[1]];
-        if (orient3d(a, b, p, q) != Sign::Zero) return false;
-        const int d = good_projection(a, b, p);
-        return orient2d(detail::project(a, d), detail::project(b, d), detail::project(p, d)) ==
-               orient2d(detail::project(a, d), detail::project(b, d), detail::project(q, d));
-    }
-    if (shared == 1) {
-        const int i = ti[0], j = uj[0];
-        const Point3& a = t[(i + 1) % 3];
-        const Point3& b = t[(i + 2) % 3];
-        const Point3& c = u[(j + 1) % 3];
-        const Point3& d = u[(j + 2) % 3];
-        if (strictly_one_side(t[0], t[1], t[2], c, d, d)) return false;
-        if (strictly_one_side(u[0], u[1], u[2], a, b, b)) return false;
-        return segment_meets_triangle(a, b, u[0], u[1], u[2]) ||
-               segment_meets_triangle(c, d, t[0], t[1], t[2]);
-    }
-    if (strictly_one_side(t[0], t[1], t[2], u[0], u[1], u[2])) return false;
-    if (strictly_one_side(u[0], u[1], u[2], t[0], t[1], t[2])) return false;
-    for (int i = 0; i < 3; ++i) {
-        if (segment_meets_triangle(t[i], t[(i + 1) % 3], u[0], u[1], u[2])) return true;
-        if (segment_meets_triangle(u[i], u[(i + 1) % 3], t[0], t[1], t[2])) return true;
-    }
-    return false;
-}
+/// Bits of the key sorted per radix pass (2048 buckets: fits L1 per thread).
+constexpr int kRadixBits = 11;
+constexpr std::size_t kRadixBuckets = std::size_t{1} << kRadixBits;
+/// Entries per pair-test block at least (below, one block per thread would
+/// not pay for the hand-out), and blocks per thread at most (enough for a
+/// busy core to fall behind without stalling the others).
+constexpr std::size_t kMinEntriesPerBlock = 2048;
+constexpr std::size_t kBlocksPerThread = 16;
 
 /// Axis-aligned bounding box of a triangle.
 struct Box3 {
     Point3 lo, hi;
 };
 
-/// The corner positions of triangle t.
-void corners(const TriangleMesh& mesh, std::uint32_t t, Point3 (&out)[3]) {
-    for (int i = 0; i < 3; ++i) out[i] = mesh.vertices[mesh.triangles[t][i]];
-}
+/// The grid cells (i, j, k) of a triangle's box corners.
+struct CellBox {
+    std::int32_t lo[3], hi[3];
+};
 
 /// Maps coordinates to grid cells (monotone in each coordinate).
 struct Grid {
     Point3 origin;
     double inv_cell = 1.0;
+    std::uint64_t nj = 1, nk = 1;  ///< cells spanned along y and z
 
     /// Cell index of coordinate x along an axis starting at o (clamped).
-    std::int64_t cell(double x, double o) const {
+    std::int32_t cell(double x, double o) const {
         const double c = std::floor((x - o) * inv_cell);
         if (!(c >= 0.0)) return 0;
-        return c >= static_cast<double>(kCellsPerAxis - 1) ? kCellsPerAxis - 1
-                                                           : static_cast<std::int64_t>(c);
+        return c >= static_cast<double>(kCellsPerAxis - 1) ? static_cast<std::int32_t>(kCellsPerAxis - 1)
+                                                           : static_cast<std::int32_t>(c);
     }
-    /// The packed key of cell (i, j, k).
-    std::uint64_t key(std::int64_t i, std::int64_t j, std::int64_t k) const {
-        return (static_cast<std::uint64_t>(i) << (2 * kCellBits)) |
-               (static_cast<std::uint64_t>(j) << kCellBits) | static_cast<std::uint64_t>(k);
+    /// The cells of box b's corners.
+    CellBox cells(const Box3& b) const {
+        return {{cell(b.lo.x, origin.x), cell(b.lo.y, origin.y), cell(b.lo.z, origin.z)},
+                {cell(b.hi.x, origin.x), cell(b.hi.y, origin.y), cell(b.hi.z, origin.z)}};
     }
-    /// The key of the cell holding p.
-    std::uint64_t key_of(const Point3& p) const {
-        return key(cell(p.x, origin.x), cell(p.y, origin.y), cell(p.z, origin.z));
+    /// The dense key of cell (i, j, k).
+    std::uint64_t key(std::uint64_t i, std::uint64_t j, std::uint64_t k) const {
+        return (i * nj + j) * nk + k;
     }
 };
+
+/// Number of cells a box spans.
+double cell_count(const CellBox& c) {
+    return static_cast<double>(c.hi[0] - c.lo[0] + 1) * static_cast<double>(c.hi[1] - c.lo[1] + 1) *
+           static_cast<double>(c.hi[2] - c.lo[2] + 1);
+}
 
 /// Keeps the kReportListed smallest pairs of a growing buffer.
 void trim_pairs(std::vector<std::pair<std::uint32_t, std::uint32_t>>& pairs) {
@@ -201,45 +112,71 @@ void trim_pairs(std::vector<std::pair<std::uint32_t, std::uint32_t>>& pairs) {
 struct Entry {
     std::uint64_t key;
     std::uint32_t tri;
-    bool operator<(const Entry& o) const { return key < o.key || (key == o.key && tri < o.tri); }
 };
 
-/// Sorts v (distinct elements, so the result is unique) with up to
-/// `threads` threads: blocks sorted in parallel, then merged pairwise.
-void parallel_sort(std::vector<Entry>& v, unsigned threads) {
-    const std::size_t parts = std::max<std::size_t>(1, std::min<std::size_t>(threads, v.size() / 4096 + 1));
+/// Sorts v by key, stably (LSD radix on the low `bits` bits, which hold
+/// every key), with up to `threads` threads: per-range histograms, one
+/// prefix sum over (digit, range), per-range scatters.
+void radix_sort(std::vector<Entry>& v, int bits, unsigned threads) {
+    const std::size_t n = v.size();
+    const std::size_t parts = std::max<std::size_t>(1, std::min<std::size_t>(threads, n / kMinEntriesPerBlock + 1));
     std::vector<std::size_t> at(parts + 1);
-    for (std::size_t p = 0; p <= parts; ++p) at[p] = v.size() * p / parts;
-    run_ranges(parts, static_cast<unsigned>(parts), [&](std::size_t lo, std::size_t hi) {
-        for (std::size_t p = lo; p < hi; ++p) std::sort(v.begin() + at[p], v.begin() + at[p + 1]);
-    });
-    for (std::size_t width = 1; width < parts; width *= 2)
-        for (std::size_t p = 0; p + width < parts; p += 2 * width)
-            std::inplace_merge(v.begin() + at[p], v.begin() + at[p + width],
-                               v.begin() + at[std::min(parts, p + 2 * width)]);
+    for (std::size_t p = 0; p <= parts; ++p) at[p] = n * p / parts;
+    std::vector<Entry> tmp(n);
+    std::vector<std::size_t> count(parts * kRadixBuckets);
+    for (int shift = 0; shift < bits; shift += kRadixBits) {
+        std::fill(count.begin(), count.end(), 0);
+        auto digit = [shift](const Entry& e) { return static_cast<std::size_t>(e.key >> shift) & (kRadixBuckets - 1); };
+        run_ranges(parts, static_cast<unsigned>(parts), [&](std::size_t lo, std::size_t hi) {
+            for (std::size_t p = lo; p < hi; ++p)
+                for (std::size_t x = at[p]; x < at[p + 1]; ++x) ++count[p * kRadixBuckets + digit(v[x])];
+        });
+        std::size_t sum = 0;  // offsets: digit-major, range-minor (stable)
+        for (std::size_t d = 0; d < kRadixBuckets; ++d)
+            for (std::size_t p = 0; p < parts; ++p) {
+                const std::size_t c = count[p * kRadixBuckets + d];
+                count[p * kRadixBuckets + d] = sum;
+                sum += c;
+            }
+        run_ranges(parts, static_cast<unsigned>(parts), [&](std::size_t lo, std::size_t hi) {
+            for (std::size_t p = lo; p < hi; ++p)
+                for (std::size_t x = at[p]; x < at[p + 1]; ++x) tmp[count[p * kRadixBuckets + digit(v[x])]++] = v[x];
+        });
+        v.swap(tmp);
+    }
 }
 
 /// Tests every overlapping pair of the cell runs in entries[lo, hi) (which
 /// starts and ends at run boundaries), counting into rep.
 void test_cells(const TriangleMesh& mesh, const Grid& grid, const std::vector<Box3>& boxes,
-                const std::vector<Entry>& entries, std::size_t lo, std::size_t hi,
-                SelfIntersectionReport& rep) {
+                const std::vector<CellBox>& cells, const std::vector<Entry>& entries,
+                std::size_t lo, std::size_t hi, SelfIntersectionReport& rep) {
     for (std::size_t run = lo; run < hi;) {
         std::size_t end = run;
         while (end < hi && entries[end].key == entries[run].key) ++end;
         for (std::size_t x = run; x < end; ++x) {
-            const Box3& bt = boxes[entries[x].tri];
+            const std::uint32_t t = entries[x].tri;
+            const Box3& bt = boxes[t];
+            const CellBox& ct = cells[t];
             for (std::size_t y = x + 1; y < end; ++y) {
-                const Box3& bu = boxes[entries[y].tri];
+                const std::uint32_t u = entries[y].tri;
+                const Box3& bu = boxes[u];
                 if (bt.lo.x > bu.hi.x || bu.lo.x > bt.hi.x || bt.lo.y > bu.hi.y ||
                     bu.lo.y > bt.hi.y || bt.lo.z > bu.hi.z || bu.lo.z > bt.hi.z)
                     continue;
-                const Point3 low{std::max(bt.lo.x, bu.lo.x), std::max(bt.lo.y, bu.lo.y),
-                                 std::max(bt.lo.z, bu.lo.z)};
-                if (grid.key_of(low) != entries[run].key) continue;  // tested in another cell
+                // The cell of the lowest corner of the boxes' intersection.
+                const CellBox& cu = cells[u];
+                const std::uint64_t low = grid.key(static_cast<std::uint64_t>(std::max(ct.lo[0], cu.lo[0])),
+                                                   static_cast<std::uint64_t>(std::max(ct.lo[1], cu.lo[1])),
+                                                   static_cast<std::uint64_t>(std::max(ct.lo[2], cu.lo[2])));
+                if (low != entries[run].key) continue;  // tested in another cell
                 ++rep.candidate_pairs;
-                const std::uint32_t t = entries[x].tri, u = entries[y].tri;
-                if (!triangles_intersect(mesh, t, u)) continue;
+                Point3 pt[3], pu[3];
+                for (int i = 0; i < 3; ++i) {
+                    pt[i] = mesh.vertices[mesh.triangles[t][i]];
+                    pu[i] = mesh.vertices[mesh.triangles[u][i]];
+                }
+                if (!detail::corners_intersect(pt, pu)) continue;
                 ++rep.intersecting_pairs;
                 rep.first_pairs.emplace_back(std::min(t, u), std::max(t, u));
                 if (rep.first_pairs.size() >= kPairBuffer) trim_pairs(rep.first_pairs);
@@ -251,13 +188,6 @@ void test_cells(const TriangleMesh& mesh, const Grid& grid, const std::vector<Bo
 
 }  // namespace
 
-bool triangles_intersect(const TriangleMesh& mesh, std::uint32_t t, std::uint32_t u) {
-    Point3 pt[3], pu[3];
-    corners(mesh, t, pt);
-    corners(mesh, u, pu);
-    return pair_intersects(pt, pu);
-}
-
 namespace detail {
 
 SelfIntersectionReport find_self_intersections(const TriangleMesh& mesh, unsigned threads) {
@@ -268,8 +198,8 @@ SelfIntersectionReport find_self_intersections(const TriangleMesh& mesh, unsigne
 
     // Boxes of the valid, non-degenerate triangles (the exact degeneracy
     // test is the costly part: in parallel, each range writing its own
-    // slots); the extent sum stays sequential so the grid, and with it the
-    // candidate count, is the same for any thread count.
+    // slots); the extent sum stays sequential so the grid is the same for
+    // any thread count.
     std::vector<Box3> boxes(nf);
     std::vector<std::uint8_t> usable(nf, 0);
     run_ranges(nf, threads, [&](std::size_t lo, std::size_t hi) {
@@ -278,7 +208,7 @@ SelfIntersectionReport find_self_intersections(const TriangleMesh& mesh, unsigne
             for (std::uint32_t v : mesh.triangles[t]) ok = ok && v < mesh.vertices.size();
             if (!ok || is_degenerate(mesh, static_cast<std::uint32_t>(t))) continue;
             Point3 p[3];
-            corners(mesh, static_cast<std::uint32_t>(t), p);
+            for (int i = 0; i < 3; ++i) p[i] = mesh.vertices[mesh.triangles[t][i]];
             Box3& b = boxes[t];
             b.lo = {std::min({p[0].x, p[1].x, p[2].x}), std::min({p[0].y, p[1].y, p[2].y}),
                     std::min({p[0].z, p[1].z, p[2].z})};
@@ -307,56 +237,60 @@ SelfIntersectionReport find_self_intersections(const TriangleMesh& mesh, unsigne
     double cell = kCellPerMeanExtent * extent_sum / static_cast<double>(tris.size());
     cell = std::max(cell, span / static_cast<double>(kCellsPerAxis - 1));
     grid.inv_cell = cell > 0.0 && std::isfinite(1.0 / cell) ? 1.0 / cell : 1.0;
-    auto cells_of = [&](std::uint32_t t) {
-        const Box3& b = boxes[t];
-        return static_cast<double>(grid.cell(b.hi.x, grid.origin.x) - grid.cell(b.lo.x, grid.origin.x) + 1) *
-               static_cast<double>(grid.cell(b.hi.y, grid.origin.y) - grid.cell(b.lo.y, grid.origin.y) + 1) *
-               static_cast<double>(grid.cell(b.hi.z, grid.origin.z) - grid.cell(b.lo.z, grid.origin.z) + 1);
-    };
-    double total = 0.0;
     for (;;) {  // ends: once every box spans at most 2 cells per axis, total <= 8 n
-        total = 0.0;
-        for (std::uint32_t t : tris) total += cells_of(t);
+        double total = 0.0;
+        for (std::uint32_t t : tris) total += cell_count(grid.cells(boxes[t]));
         if (total <= kMaxEntriesPerTriangle * static_cast<double>(tris.size())) break;
         grid.inv_cell *= 0.5;
     }
+    std::vector<CellBox> cells(nf);
+    run_ranges(tris.size(), threads, [&](std::size_t lo, std::size_t hi) {
+        for (std::size_t x = lo; x < hi; ++x) cells[tris[x]] = grid.cells(boxes[tris[x]]);
+    });
+    const CellBox top = grid.cells(all);
+    const std::uint64_t ni = static_cast<std::uint64_t>(top.hi[0]) + 1;
+    grid.nj = static_cast<std::uint64_t>(top.hi[1]) + 1;
+    grid.nk = static_cast<std::uint64_t>(top.hi[2]) + 1;
+    int key_bits = 0;
+    while (key_bits < 64 && (ni * grid.nj * grid.nk - 1) >> key_bits) ++key_bits;
 
     // (cell, triangle) entries, filled by ranges of tris at offsets from a
-    // prefix sum, then sorted: the same array for any thread count.
+    // prefix sum, in triangle order, then sorted stably by cell: the same
+    // array for any thread count.
     std::vector<std::size_t> first(tris.size() + 1, 0);
     for (std::size_t i = 0; i < tris.size(); ++i)
-        first[i + 1] = first[i] + static_cast<std::size_t>(cells_of(tris[i]));
+        first[i + 1] = first[i] + static_cast<std::size_t>(cell_count(cells[tris[i]]));
     std::vector<Entry> entries(first.back());
     run_ranges(tris.size(), threads, [&](std::size_t lo, std::size_t hi) {
         for (std::size_t x = lo; x < hi; ++x) {
             const std::uint32_t t = tris[x];
-            const Box3& b = boxes[t];
-            const std::int64_t i0 = grid.cell(b.lo.x, grid.origin.x), i1 = grid.cell(b.hi.x, grid.origin.x);
-            const std::int64_t j0 = grid.cell(b.lo.y, grid.origin.y), j1 = grid.cell(b.hi.y, grid.origin.y);
-            const std::int64_t k0 = grid.cell(b.lo.z, grid.origin.z), k1 = grid.cell(b.hi.z, grid.origin.z);
+            const CellBox& c = cells[t];
             std::size_t w = first[x];
-            for (std::int64_t i = i0; i <= i1; ++i)
-                for (std::int64_t j = j0; j <= j1; ++j)
-                    for (std::int64_t k = k0; k <= k1; ++k) entries[w++] = {grid.key(i, j, k), t};
+            for (std::uint64_t i = static_cast<std::uint64_t>(c.lo[0]); i <= static_cast<std::uint64_t>(c.hi[0]); ++i)
+                for (std::uint64_t j = static_cast<std::uint64_t>(c.lo[1]); j <= static_cast<std::uint64_t>(c.hi[1]); ++j)
+                    for (std::uint64_t k = static_cast<std::uint64_t>(c.lo[2]); k <= static_cast<std::uint64_t>(c.hi[2]); ++k)
+                        entries[w++] = {grid.key(i, j, k), t};
         }
     });
     std::vector<std::size_t>().swap(first);
     std::vector<std::uint32_t>().swap(tris);
-    parallel_sort(entries, threads);
+    radix_sort(entries, key_bits, threads);
 
-    // Runs of one cell, split at run boundaries into one block per thread;
-    // each block counts and keeps its own smallest pairs, merged in order.
-    std::vector<std::size_t> cut(threads + 1, entries.size());
+    // Runs of one cell, split at run boundaries into blocks; each block
+    // counts and keeps its own smallest pairs, merged in block order.
+    const std::size_t blocks = threads == 1 ? 1
+        : std::max<std::size_t>(1, std::min<std::size_t>(entries.size() / kMinEntriesPerBlock,
+                                                          kBlocksPerThread * threads));
+    std::vector<std::size_t> cut(blocks + 1, entries.size());
     cut[0] = 0;
-    for (unsigned b = 1; b < threads; ++b) {
-        std::size_t c = std::max(cut[b - 1], entries.size() * b / threads);
+    for (std::size_t b = 1; b < blocks; ++b) {
+        std::size_t c = std::max(cut[b - 1], entries.size() * b / blocks);
         while (c > cut[b - 1] && c < entries.size() && entries[c].key == entries[c - 1].key) ++c;
         cut[b] = c;
     }
-    std::vector<SelfIntersectionReport> part(threads);
-    run_ranges(threads, threads, [&](std::size_t lo, std::size_t hi) {
-        for (std::size_t b = lo; b < hi; ++b)
-            test_cells(mesh, grid, boxes, entries, cut[b], cut[b + 1], part[b]);
+    std::vector<SelfIntersectionReport> part(blocks);
+    parallel_for(blocks, threads, [&](std::size_t b) {
+        test_cells(mesh, grid, boxes, cells, entries, cut[b], cut[b + 1], part[b]);
     });
     for (const SelfIntersectionReport& p : part) {
         rep.candidate_pairs += p.candidate_pairs;
