@@ -361,9 +361,18 @@ Result<Reconstruction> reconstruct(Stack stack, const ReconstructOptions& option
     t0 = Clock::now();
     CheckOptions co;
     co.self_intersections = false;  // run below on the pipeline's threads, same report
-    report.mesh = check(mesh, co);
+    // The topology check is serial and independent of the self-intersection
+    // test: with threads to spare it runs beside it (the test hands its pair
+    // blocks to whichever thread is free, so it absorbs the imbalance).
+    // Each task writes only its own result; both peaks are then resident.
+    SelfIntersectionReport si;
+    const bool beside = options.self_intersections && threads > 1;
+    detail::parallel_for(beside ? 2 : 1, beside ? 2 : 1, [&](std::size_t task) {
+        if (task == 0) report.mesh = check(mesh, co);
+        else si = detail::find_self_intersections(mesh, threads);
+    });
     if (options.self_intersections)
-        report.mesh.self_intersections = detail::find_self_intersections(mesh, threads);
+        report.mesh.self_intersections = beside ? std::move(si) : detail::find_self_intersections(mesh, threads);
     report.seconds_check = since(t0);
     return result;
 }
