@@ -355,24 +355,41 @@ Result<Reconstruction> reconstruct(Stack stack, const ReconstructOptions& option
     for (Tri& t : tris) t = {new_id[t[0]], new_id[t[1]], new_id[t[2]]};
     std::vector<std::uint32_t>().swap(new_id);
     mesh.triangles = std::move(tris);
-    if (options.repair_pinches) report.pinch_repairs = repair_pinches(mesh);
     report.seconds_assemble = since(t0);
 
+    // Check, with the pinch repair folded in. repair_pinches changes nothing
+    // exactly when the topology check finds no non-manifold edge and no
+    // pinched vertex (both join corners through the two-face edges), so the
+    // check runs first and the repair (on a copy, then the check again) only
+    // when needed. The self-intersection test does not depend on the repair
+    // (it moves no point and keeps the triangles' order; shared corners are
+    // equal coordinates), so it runs beside on the unrepaired mesh and its
+    // pair blocks go to whichever thread is free. Each task writes only its
+    // own result: the same report for any thread count.
     t0 = Clock::now();
     CheckOptions co;
     co.self_intersections = false;  // run below on the pipeline's threads, same report
-    // The topology check is serial and independent of the self-intersection
-    // test: with threads to spare it runs beside it (the test hands its pair
-    // blocks to whichever thread is free, so it absorbs the imbalance).
-    // Each task writes only its own result; both peaks are then resident.
+    TriangleMesh repaired;
+    bool was_repaired = false;
+    auto check_and_repair = [&]() {
+        report.mesh = check(mesh, co);
+        if (!options.repair_pinches ||
+            (report.mesh.nonmanifold_edges == 0 && report.mesh.pinched_vertices == 0))
+            return;
+        repaired = mesh;
+        report.pinch_repairs = repair_pinches(repaired);
+        report.mesh = check(repaired, co);
+        was_repaired = true;
+    };
     SelfIntersectionReport si;
     const bool beside = options.self_intersections && threads > 1;
     detail::parallel_for(beside ? 2 : 1, beside ? 2 : 1, [&](std::size_t task) {
-        if (task == 0) report.mesh = check(mesh, co);
+        if (task == 0) check_and_repair();
         else si = detail::find_self_intersections(mesh, threads);
     });
-    if (options.self_intersections)
-        report.mesh.self_intersections = beside ? std::move(si) : detail::find_self_intersections(mesh, threads);
+    if (options.self_intersections && !beside) si = detail::find_self_intersections(mesh, threads);
+    if (options.self_intersections) report.mesh.self_intersections = std::move(si);
+    if (was_repaired) mesh = std::move(repaired);
     report.seconds_check = since(t0);
     return result;
 }
