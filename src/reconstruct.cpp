@@ -313,6 +313,11 @@ Result<Reconstruction> reconstruct(Stack stack, const ReconstructOptions& option
     // Assemble: global vertices, all triangles in slab order.
     t0 = Clock::now();
     std::vector<Tri> tris;
+    {
+        std::size_t total = 0;
+        for (const std::vector<Tri>& s : slab_tris) total += s.size();
+        tris.reserve(total);
+    }
     for (std::vector<Tri>& s : slab_tris) {
         tris.insert(tris.end(), s.begin(), s.end());
         std::vector<Tri>().swap(s);
