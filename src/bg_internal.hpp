@@ -2,6 +2,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 
 #include "cmbg/bg.hpp"
 
@@ -24,5 +25,156 @@ inline bool planar_face(const std::array<std::uint32_t, 3>& tri, std::uint32_t n
 /// Elimination rules 1-5 (bg_eliminate.cpp): fills out.kept and the counters.
 void eliminate(const SliceTriangulation& lower, const SliceTriangulation& upper,
                const SlabTetrahedra& slab, SlabSurface& out);
+
+// ---- insphere on lifted slab points ------------------------------------
+//
+// Every slab vertex is lifted to z = 0 or z = 1, so z^2 = z. In the 5x5
+// determinant with rows (x, y, z, x^2 + y^2 + z^2, 1) (whose sign is
+// insphere's) subtracting the z column from the lift column leaves
+// w = x^2 + y^2, and translating x, y by a point's x, y is another column
+// operation. Every insphere call of the slab builder has three points r1,
+// r2, r3 on one plane and two, s1, s2, on the other (the face of a
+// tetrahedron off the slice planes has 2 + 1 vertices, and the two
+// candidates compared are both on the single vertex's plane, or one on
+// each). Expanding with r3 as origin (primes: x, y minus r3's):
+//
+//   insphere(r1, r2, s1, s2, r3) = sigma * (I(s2) - I(s1)),
+//   I(s) = incircle(r1, r2, s, r3) = |r1'|^2 (r2' x s') - |r2'|^2 (r1' x s')
+//                                    + |s'|^2 (r1' x r2'),
+//   sigma = z(s) - z(r) = +1 when r1, r2, r3 are lower, -1 when upper,
+//
+// i.e. with a = r1', b = r2', c = s1', d = s2' and [pq] = p x q,
+//
+//   D = (|d|^2 - |c|^2) [ab] + |b|^2 ([ac] - [ad]) + |a|^2 ([bd] - [bc]):
+//
+// 18 products instead of insphere's 40, and a permanent without absolute
+// values. Any argument order is brought to
+// (r1, r2, s1, s2, r3) by a permutation whose sign is tabulated per
+// pattern of lower / upper arguments (kLiftedInsphere).
+//
+// Error bound of this evaluation (Shewchuk's method: bound the rounding of
+// each operation; eps = 2^-53, g_k = (1 + eps)^k - 1, exact values unmarked,
+// M_pq = |p_x q_y| + |q_x p_y| with exact differences, l_p = |p|^2):
+//   - the 8 differences are rounded once; a product of two of them carries
+//     relative error <= g_3; a minor [pq] = P1 - P2 is off by <= g_4 M_pq
+//     (and |[pq]~| <= (1 + eps)^4 M_pq); a lift l_p (a sum of two squares,
+//     all terms positive) is off by a relative g_4;
+//   - (l_d - l_c)~ is off by <= g_5 (l_d + l_c), and ([ac] - [ad])~ by
+//     <= g_5 (M_ac + M_ad), likewise ([bd] - [bc])~;
+//   - each of the three terms, a product of such a difference (error g_5,
+//     magnitude <= (1 + eps)^5 of its bound) and a minor or lift (g_4,
+//     magnitude <= (1 + eps)^4), rounded, is off by <= g_10 P_k, with
+//     P_1 = (l_d + l_c) M_ab, P_2 = l_b (M_ac + M_ad), P_3 = l_a (M_bd + M_bc);
+//   - the sum (t1 + t2) + t3 (depth 2) gives |D~ - D| <= g_12 P,
+//     P = P_1 + P_2 + P_3.
+// The permanent needs no absolute values: M_pq <= (l_p + l_q) / 2 (AM-GM:
+// |p_x q_y| <= (p_x^2 + q_y^2) / 2), hence
+//   P <= (l_a + l_b)(l_c + l_d) + 2 l_a l_b =: P'.
+// P' is computed from the rounded lifts (each >= (1 - g_4) of its exact
+// value) with 4 more roundings on any path, so P' <= P'~ / ((1 - g_4)^2
+// (1 - eps)^4); err = bound * P'~ is rounded once more. In all
+// g_12 / ((1 - g_4)^2 (1 - eps)^5) = 12 eps + 222 eps^2 + O(eps^3), which
+// (12 + 512 eps) eps exceeds. (P' is at most a few times P on the builder's
+// calls; the filter gives up in only a few more near-degenerate cases.)
+// Underflow (as in predicates.hpp): 10 cross products (each multiplied by a
+// lift or a sum of two), 8 squares (each by a minor or a sum of two) and 3
+// final products (by 1) may each be off by 2^-1075, in all at most
+// 4 * 2^-1075 * (1 + L + M) with L the sum of the lifts and M that of the
+// minors' magnitudes, M <= 1.5 L by the same AM-GM step: mass = 1 + 3 L
+// bounds it (with a factor 2 to spare for the roundings around).
+inline constexpr double kLiftedInsphereBound =
+    (12.0 + 512.0 * kEpsilon) * kEpsilon + kUnderflowSlack;
+
+/// Per pattern of arguments in the lower plane (bit i: argument i has
+/// z = 0): the argument positions r1, r2, s1, s2, r3 (majority plane r,
+/// ascending; minority s, ascending) and sign(permutation) * sigma; sign 0
+/// when the pattern is not a 3 + 2 split.
+struct LiftedInsphereCase {
+    std::uint8_t pos[5] = {0, 0, 0, 0, 0};
+    int sign = 0;
+};
+struct LiftedInsphereTable {
+    LiftedInsphereCase entry[32];
+    constexpr LiftedInsphereTable() : entry() {
+        for (unsigned m = 0; m < 32; ++m) {
+            int lower = 0;
+            for (int i = 0; i < 5; ++i) lower += (m >> i) & 1u;
+            if (lower != 2 && lower != 3) continue;
+            const unsigned majority = lower == 3 ? m : (~m & 31u);
+            const int sigma = lower == 3 ? 1 : -1;
+            int r[3] = {0, 0, 0}, s[2] = {0, 0}, nr = 0, ns = 0;
+            for (int i = 0; i < 5; ++i) {
+                if ((majority >> i) & 1u)
+                    r[nr++] = i;
+                else
+                    s[ns++] = i;
+            }
+            const int order[5] = {r[0], r[1], s[0], s[1], r[2]};
+            int inversions = 0;
+            for (int i = 0; i < 5; ++i)
+                for (int j = i + 1; j < 5; ++j) inversions += order[i] > order[j] ? 1 : 0;
+            for (int i = 0; i < 5; ++i) entry[m].pos[i] = static_cast<std::uint8_t>(order[i]);
+            entry[m].sign = (inversions % 2 == 0 ? 1 : -1) * sigma;
+        }
+    }
+};
+inline constexpr LiftedInsphereTable kLiftedInsphere{};
+
+/// The lower / upper pattern of five lifted points (bit i: p[i] has z = 0).
+inline unsigned lifted_pattern(const Point3* const p[5]) {
+    unsigned m = 0;
+    for (int i = 0; i < 5; ++i) m |= (p[i]->z == 0.0 ? 1u : 0u) << i;
+    return m;
+}
+
+/// The filter of insphere(p[0], .., p[4]) on lifted points split 3 + 2
+/// (the formula and bound above): stores the sign and returns true when it
+/// is certain, false when the exact stage must decide.
+inline bool lifted_insphere_filter(const Point3* const p[5], const LiftedInsphereCase& k,
+                                   Sign& out) {
+    const Point3& o = *p[k.pos[4]];
+    const double ax = p[k.pos[0]]->x - o.x, ay = p[k.pos[0]]->y - o.y;
+    const double bx = p[k.pos[1]]->x - o.x, by = p[k.pos[1]]->y - o.y;
+    const double cx = p[k.pos[2]]->x - o.x, cy = p[k.pos[2]]->y - o.y;
+    const double dx = p[k.pos[3]]->x - o.x, dy = p[k.pos[3]]->y - o.y;
+    const double axby = ax * by, bxay = bx * ay;
+    const double axcy = ax * cy, cxay = cx * ay;
+    const double axdy = ax * dy, dxay = dx * ay;
+    const double bxcy = bx * cy, cxby = cx * by;
+    const double bxdy = bx * dy, dxby = dx * by;
+    const double ab = axby - bxay, ac = axcy - cxay, ad = axdy - dxay;
+    const double bc = bxcy - cxby, bd = bxdy - dxby;
+    const double la = ax * ax + ay * ay, lb = bx * bx + by * by;
+    const double lc = cx * cx + cy * cy, ld = dx * dx + dy * dy;
+    const double det = ((ld - lc) * ab + lb * (ac - ad)) + la * (bd - bc);
+    const double lab = la + lb;
+    const double permanent = lab * (lc + ld) + 2.0 * (la * lb);
+    const double mass = 1.0 + 3.0 * (lab + (lc + ld));
+    Sign s;
+    if (!filter_sign(det, permanent, kLiftedInsphereBound, mass, s)) return false;
+    out = k.sign > 0 ? s : negate(s);
+    return true;
+}
+
+/// insphere_sos on lifted slab points (z = 0 or 1; lower_pattern must be
+/// what lifted_pattern gives, bit i set iff argument i has z = 0 — the
+/// builder knows it from the vertex ids, the tests check it): the same
+/// sign on every input, with the filter above for 3 + 2 splits; whatever it
+/// cannot decide (and other splits) goes to insphere_sos itself, so exact
+/// values and the symbolic perturbation of ties are untouched.
+inline Sign lifted_insphere_sos(const Point3& a, const Point3& b, const Point3& c,
+                                const Point3& d, const Point3& e, std::uint32_t ia,
+                                std::uint32_t ib, std::uint32_t ic, std::uint32_t id,
+                                std::uint32_t ie, unsigned lower_pattern,
+                                PredicateCounters* counters) {
+    const Point3* const p[5] = {&a, &b, &c, &d, &e};
+    const LiftedInsphereCase& k = kLiftedInsphere.entry[lower_pattern & 31u];
+    Sign s;
+    if (k.sign != 0 && lifted_insphere_filter(p, k, s)) {
+        if (counters) ++counters->insphere_calls;
+        return s;
+    }
+    return insphere_sos(a, b, c, d, e, ia, ib, ic, id, ie, counters);
+}
 
 }  // namespace cmbg::detail

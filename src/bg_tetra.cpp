@@ -22,6 +22,11 @@
 //     rounded differences, two products, one subtraction) and falls back to
 //     orient3d's exact stage. The side of the face's own opposite vertex
 //     follows from the positive orientation of the tetrahedron (no call);
+//   - insphere on the lifted points (z = 0 or 1, three on one plane and two
+//     on the other in every call) is a difference of two 2D incircle
+//     determinants: lifted_insphere_sos (bg_internal.hpp) filters that with
+//     its own error bound, 18 products instead of 40, and leaves everything
+//     else to insphere_sos (265 -> ~90 instructions per call);
 //   - lifted coordinates and ranks are flat arrays built once;
 //   - a T12 is found by the chain of T12 over its lower edge (flat arrays,
 //     a few entries) instead of a hash map keyed by the edge pair;
@@ -212,8 +217,12 @@ private:
     /// Is e inside the sphere through a, b, c, d (positively oriented)?
     bool inside(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d,
                 std::uint32_t e) {
-        return insphere_sos(p_[a], p_[b], p_[c], p_[d], p_[e], rank_[a], rank_[b], rank_[c],
-                            rank_[d], rank_[e], &out_.counters) == Sign::Positive;
+        const unsigned pattern = (lower(a) ? 1u : 0u) | (lower(b) ? 2u : 0u) |
+                                 (lower(c) ? 4u : 0u) | (lower(d) ? 8u : 0u) |
+                                 (lower(e) ? 16u : 0u);
+        return detail::lifted_insphere_sos(p_[a], p_[b], p_[c], p_[d], p_[e], rank_[a], rank_[b],
+                                           rank_[c], rank_[d], rank_[e], pattern,
+                                           &out_.counters) == Sign::Positive;
     }
 
     /// Appends a tetrahedron (and its empty T12 chain link).
