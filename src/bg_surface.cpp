@@ -46,23 +46,64 @@ SlabSurface extract_slab_surface(const SliceTriangulation& lower, const SliceTri
     return out;
 }
 
+namespace {
+
+/// Directed edges grouped by tail vertex (compressed rows), each row sorted
+/// by head: iterating rows in order visits the edges in the order of their
+/// keys (tail << 32 | head) without a sort of the whole list.
+struct EdgeRows {
+    std::vector<std::uint32_t> start;  ///< per tail vertex + 1
+    std::vector<std::uint32_t> head;
+
+    /// Rows of the edges tails[i] -> heads[i]; all vertices below n.
+    void build(const std::vector<std::uint32_t>& tails, const std::vector<std::uint32_t>& heads,
+               std::uint32_t n) {
+        start.assign(n + 1, 0);
+        for (std::uint32_t t : tails) ++start[t + 1];
+        for (std::uint32_t v = 0; v < n; ++v) start[v + 1] += start[v];
+        head.resize(heads.size());
+        std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+        for (std::size_t i = 0; i < tails.size(); ++i) head[fill[tails[i]]++] = heads[i];
+        // Rows are a few entries (vertex degrees): insertion sort.
+        for (std::uint32_t v = 0; v < n; ++v)
+            for (std::uint32_t i = start[v] + 1; i < start[v + 1]; ++i)
+                for (std::uint32_t j = i; j > start[v] && head[j - 1] > head[j]; --j)
+                    std::swap(head[j - 1], head[j]);
+    }
+    /// How often a -> b occurs.
+    int count(std::uint32_t a, std::uint32_t b) const {
+        int k = 0;
+        for (std::uint32_t i = start[a]; i < start[a + 1]; ++i) k += head[i] == b ? 1 : 0;
+        return k;
+    }
+};
+
+}  // namespace
+
 std::string check_slab_surface(const SliceTriangulation& lower, const SliceTriangulation& upper,
                                const SlabSurface& surface) {
-    // Directed edges as sorted keys (a << 32 | b); a flat sort instead of a
-    // map (this check runs on every BG call of the pipeline).
-    auto key = [](std::uint32_t a, std::uint32_t b) {
-        return (static_cast<std::uint64_t>(a) << 32) | b;
-    };
-    std::vector<std::uint64_t> uses;
-    uses.reserve(3 * (surface.lateral.size() + surface.caps.size()));
+    // Directed edges in rows per tail vertex: O(n) instead of a sort and
+    // binary searches (this check runs on the BG calls of the pipeline
+    // until one fails). Edges are examined in the order of their keys
+    // (tail << 32 | head), so the first violation reported is the same.
+    const std::uint32_t nlo = static_cast<std::uint32_t>(lower.points.size());
+    const std::uint32_t nv = nlo + static_cast<std::uint32_t>(upper.points.size());
+    std::vector<std::uint32_t> tails, heads;
+    tails.reserve(3 * (surface.lateral.size() + surface.caps.size()));
+    heads.reserve(tails.capacity());
     for (const auto* tris : {&surface.lateral, &surface.caps})
         for (const auto& t : *tris)
-            for (int k = 0; k < 3; ++k) uses.push_back(key(t[k], t[(k + 1) % 3]));
-    std::sort(uses.begin(), uses.end());
+            for (int k = 0; k < 3; ++k) {
+                if (t[k] >= nv) return "surface vertex " + std::to_string(t[k]) + " is out of range";
+                tails.push_back(t[k]);
+                heads.push_back(t[(k + 1) % 3]);
+            }
+    EdgeRows uses;
+    uses.build(tails, heads, nv);
     // Expected border: contour halfedges, lower in the inside triangle's
     // direction, upper reversed.
-    std::vector<std::uint64_t> border;
-    const std::uint32_t nlo = static_cast<std::uint32_t>(lower.points.size());
+    tails.clear();
+    heads.clear();
     auto contour_edges = [&](const SliceTriangulation& t, std::uint32_t off, bool reverse) {
         for (std::uint32_t e = 0; e < t.triangles.size(); ++e) {
             if (!t.inside[e / 3]) continue;
@@ -70,42 +111,39 @@ std::string check_slab_surface(const SliceTriangulation& lower, const SliceTrian
             if (tw != kNone && t.inside[tw / 3]) continue;
             const std::uint32_t a = off + t.triangles[e];
             const std::uint32_t b = off + t.triangles[e % 3 == 2 ? e - 2 : e + 1];
-            border.push_back(reverse ? key(b, a) : key(a, b));
+            tails.push_back(reverse ? b : a);
+            heads.push_back(reverse ? a : b);
         }
     };
     contour_edges(lower, 0, false);
     contour_edges(upper, nlo, true);
-    std::sort(border.begin(), border.end());
-    border.erase(std::unique(border.begin(), border.end()), border.end());
-    auto count = [&uses](std::uint64_t e) {
-        const auto r = std::equal_range(uses.begin(), uses.end(), e);
-        return static_cast<int>(r.second - r.first);
+    EdgeRows border;
+    border.build(tails, heads, nv);
+    auto name = [](std::uint32_t a, std::uint32_t b) {
+        return std::to_string(a) + "-" + std::to_string(b);
     };
-    auto is_border = [&border](std::uint64_t e) {
-        return std::binary_search(border.begin(), border.end(), e);
-    };
-    auto reversed = [](std::uint64_t e) { return (e << 32) | (e >> 32); };
-    auto name = [](std::uint64_t e) {
-        return std::to_string(e >> 32) + "-" + std::to_string(e & 0xffffffffu);
-    };
-    for (std::size_t i = 0; i < uses.size();) {
-        const std::uint64_t e = uses[i];
-        std::size_t j = i;
-        while (j < uses.size() && uses[j] == e) ++j;
-        const int k = static_cast<int>(j - i);
-        i = j;
-        const std::uint64_t rev = reversed(e);
-        const int back = count(rev);
-        if (k > 1) return "edge " + name(e) + " is used " + std::to_string(k) + " times in one direction";
-        if (is_border(e)) {
-            if (back != 0) return "contour edge " + name(e) + " is not on the border";
-        } else if (back != 1) {
-            return is_border(rev) ? "contour edge " + name(rev) + " is used in the wrong direction"
-                                  : "edge " + name(e) + " is on the border but is no contour edge";
+    for (std::uint32_t a = 0; a < nv; ++a) {
+        for (std::uint32_t i = uses.start[a]; i < uses.start[a + 1];) {
+            const std::uint32_t b = uses.head[i];
+            std::uint32_t j = i;
+            while (j < uses.start[a + 1] && uses.head[j] == b) ++j;
+            const int k = static_cast<int>(j - i);
+            i = j;
+            const int back = uses.count(b, a);
+            if (k > 1) return "edge " + name(a, b) + " is used " + std::to_string(k) + " times in one direction";
+            if (border.count(a, b) > 0) {
+                if (back != 0) return "contour edge " + name(a, b) + " is not on the border";
+            } else if (back != 1) {
+                return border.count(b, a) > 0
+                           ? "contour edge " + name(b, a) + " is used in the wrong direction"
+                           : "edge " + name(a, b) + " is on the border but is no contour edge";
+            }
         }
     }
-    for (const std::uint64_t e : border)
-        if (count(e) == 0) return "contour edge " + name(e) + " is missing from the surface";
+    for (std::uint32_t a = 0; a < nv; ++a)
+        for (std::uint32_t i = border.start[a]; i < border.start[a + 1]; ++i)
+            if (uses.count(a, border.head[i]) == 0)
+                return "contour edge " + name(a, border.head[i]) + " is missing from the surface";
     return "";
 }
 

@@ -215,11 +215,12 @@ private:
         return orient3d(p_[a], p_[b], p_[c], p_[d], &out_.counters);
     }
     /// Is e inside the sphere through a, b, c, d (positively oriented)?
+    /// pattern: bit i set iff the i-th argument is a lower vertex (the
+    /// callers know it from the face; a wrong one would give wrong
+    /// tetrahedra, which test_bg_builder's comparison with the reference
+    /// builder would show — no assert: it would cost what it saves).
     bool inside(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d,
-                std::uint32_t e) {
-        const unsigned pattern = (lower(a) ? 1u : 0u) | (lower(b) ? 2u : 0u) |
-                                 (lower(c) ? 4u : 0u) | (lower(d) ? 8u : 0u) |
-                                 (lower(e) ? 16u : 0u);
+                std::uint32_t e, unsigned pattern) {
         return detail::lifted_insphere_sos(p_[a], p_[b], p_[c], p_[d], p_[e], rank_[a], rank_[b],
                                            rank_[c], rank_[d], rank_[e], pattern,
                                            &out_.counters) == Sign::Positive;
@@ -249,7 +250,7 @@ private:
             const std::uint32_t ql = q - nlo_;
             for (std::uint32_t k = adj_hi_.start[ql]; k < adj_hi_.start[ql + 1]; ++k) {
                 const std::uint32_t cand = nlo_ + adj_hi_.neighbor[k];
-                if (inside(b, a, c, q, cand)) {
+                if (inside(b, a, c, q, cand, 7u)) {  // three lower, two upper
                     q = cand;
                     moved = true;
                     break;
@@ -356,8 +357,13 @@ private:
 
         std::uint32_t best = kNone, best_ref = kNone;
         bool best_same = false;
+        // Lower / upper pattern of the face's vertices for inside().
+        const unsigned face_bits = (lower(g0) ? 1u : 0u) | (lower(g1) ? 2u : 0u) | (lower(g2) ? 4u : 0u);
         auto consider = [&](std::uint32_t v, std::uint32_t ref, bool same_plane) {
-            if (best == kNone || inside(g0, g1, g2, best, v)) {
+            // A same-plane candidate is lower when the face's edge is.
+            const unsigned bits = face_bits | ((best_same == two_lower ? 1u : 0u) << 3) |
+                                  ((same_plane == two_lower ? 1u : 0u) << 4);
+            if (best == kNone || inside(g0, g1, g2, best, v, bits)) {
                 best = v;
                 best_ref = ref;
                 best_same = same_plane;
