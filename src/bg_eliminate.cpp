@@ -26,7 +26,10 @@
 //   - rule 4 re-examines a slice edge only when a tetrahedron of its fan was
 //     removed since it was last examined (an examination changes nothing
 //     when repeated: the first and last gap of the fan stay where they are),
-//     so after the first pass only edges next to removals are walked;
+//     so after the first pass only edges next to removals are walked; and
+//     a count of the removed tetrahedra in each fan spares the walk where
+//     the rule cannot remove anything (an inside edge with fewer than two
+//     gaps, a contour edge whose one gap is the last tetrahedron);
 //   - rule 3's search stops at the first T12 of a component, or when it
 //     meets a tetrahedron an earlier search of the same pass reached (that
 //     component has a T12, or it would have been removed);
@@ -99,6 +102,10 @@ public:
         // Every slice edge is examined in the first pass of rule 4.
         dirty_lo_.assign(lo_.triangles.size(), 1);
         dirty_hi_.assign(hi_.triangles.size(), 1);
+        gaps_lo_.assign(lo_.triangles.size(), 0);
+        gaps_hi_.assign(hi_.triangles.size(), 0);
+        for (std::uint32_t i = 0; i < n_; ++i)
+            if (!kept_[i]) touch(i);
         comp_.resize(n_);
         // Rules 2, 3 and 4 to a fixed point (5 when 4 removed nothing).
         for (bool changed = true; changed;) {
@@ -113,26 +120,37 @@ public:
     }
 
 private:
-    /// Marks the undirected slice edge of halfedge e for rule 4.
-    static void mark(const SliceTriangulation& t, std::vector<std::uint8_t>& dirty, std::uint32_t e) {
+    /// Notes a removed tetrahedron of the fan of the undirected slice edge
+    /// of halfedge e: one more gap there, and the edge is due for rule 4.
+    static void mark(const SliceTriangulation& t, std::vector<std::uint8_t>& dirty,
+                     std::vector<std::uint32_t>& gaps, std::uint32_t e) {
         dirty[e] = 1;
+        ++gaps[e];
         const std::uint32_t tw = t.halfedges[e];
-        if (tw != kNone) dirty[tw] = 1;
+        if (tw != kNone) {
+            dirty[tw] = 1;
+            ++gaps[tw];
+        }
     }
 
-    /// Removes kept tetrahedron i; the slice edges whose fans hold it (a T1's
-    /// or T2's three, a T12's lower and upper edge) are due for rule 4.
-    void remove(std::uint32_t i) {
-        kept_[i] = 0;
+    /// Records removed tetrahedron i at the slice edges whose fans hold it
+    /// (a T1's or T2's three, a T12's lower and upper edge).
+    void touch(std::uint32_t i) {
         const SlabTet& t = slab_.tets[i];
         if (t.kind == TetKind::T1) {
-            for (std::uint32_t k = 0; k < 3; ++k) mark(lo_, dirty_lo_, 3 * t.lower + k);
+            for (std::uint32_t k = 0; k < 3; ++k) mark(lo_, dirty_lo_, gaps_lo_, 3 * t.lower + k);
         } else if (t.kind == TetKind::T2) {
-            for (std::uint32_t k = 0; k < 3; ++k) mark(hi_, dirty_hi_, 3 * t.upper + k);
+            for (std::uint32_t k = 0; k < 3; ++k) mark(hi_, dirty_hi_, gaps_hi_, 3 * t.upper + k);
         } else {
-            mark(lo_, dirty_lo_, t.lower);
-            mark(hi_, dirty_hi_, t.upper);
+            mark(lo_, dirty_lo_, gaps_lo_, t.lower);
+            mark(hi_, dirty_hi_, gaps_hi_, t.upper);
         }
+    }
+
+    /// Removes kept tetrahedron i.
+    void remove(std::uint32_t i) {
+        kept_[i] = 0;
+        touch(i);
     }
 
     /// Rule 1 (before any rule 4 bookkeeping: every edge starts due).
@@ -247,6 +265,17 @@ private:
             if (!t.inside[e / 3]) continue;
             const bool contour = tw == kNone || !t.inside[tw / 3];
             if (!contour && tw < e) continue;  // an inside edge: once, from its smaller halfedge
+            // Without walking: an inside edge needs two gaps in its fan to
+            // remove anything; a contour edge none when its only gap is the
+            // far triangle's tetrahedron, the last of the fan.
+            const std::uint32_t gaps = (is_lower ? gaps_lo_ : gaps_hi_)[e];
+            const std::vector<std::uint32_t>& carrier = is_lower ? slab_.t1_of_lower : slab_.t2_of_upper;
+            if (gaps == 0 || (!contour && gaps == 1) ||
+                (contour && tw != kNone && gaps == 1 && !kept_[carrier[tw / 3]])) {
+                dirty[e] = 0;
+                if (tw != kNone) dirty[tw] = 0;
+                continue;
+            }
             edge_fan(t, is_lower, e);
             std::size_t first_gap = fan_.size(), last_gap = fan_.size();
             for (std::size_t k = 0; k < fan_.size(); ++k)
@@ -377,6 +406,7 @@ private:
     std::vector<std::uint8_t>& kept_;
     const std::uint32_t n_, nlo_;
     std::vector<std::uint8_t> dirty_lo_, dirty_hi_;  ///< per halfedge: due for rule 4
+    std::vector<std::uint32_t> gaps_lo_, gaps_hi_;   ///< per halfedge: removed tetrahedra in its fan
     std::vector<std::uint32_t> comp_;                 ///< rule 3: search that reached a tetrahedron
     std::vector<std::uint32_t> stack_, members_, fan_;
     std::vector<Use> uses_;  ///< rule 5
