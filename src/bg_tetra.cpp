@@ -357,34 +357,36 @@ private:
 
         std::uint32_t best = kNone, best_ref = kNone;
         bool best_same = false;
-        // Lower / upper pattern of the face's vertices for inside().
-        const unsigned face_bits = (lower(g0) ? 1u : 0u) | (lower(g1) ? 2u : 0u) | (lower(g2) ? 4u : 0u);
-        auto consider = [&](std::uint32_t v, std::uint32_t ref, bool same_plane) {
-            // A same-plane candidate is lower when the face's edge is.
-            const unsigned bits = face_bits | ((best_same == two_lower ? 1u : 0u) << 3) |
-                                  ((same_plane == two_lower ? 1u : 0u) << 4);
-            if (best == kNone || inside(g0, g1, g2, best, v, bits)) {
-                best = v;
-                best_ref = ref;
-                best_same = same_plane;
-            }
-        };
         // Same-plane candidates: the apex of he's triangle lies left of he,
         // the apex across it right; exactly one of them is on the far side.
+        // It is the first candidate: no comparison.
         const std::uint32_t far_he = near > 0 ? same.halfedges[he] : he;
         if (far_he != kNone) {
             const std::uint32_t apex = same_off + same_tri[prev_he(far_he)];
             assert(apex != x);
-            consider(apex, far_he / 3, true);
+            best = apex;
+            best_ref = far_he / 3;
+            best_same = true;
         }
-        // Other-plane candidates: neighbours of single strictly on the far side.
+        // Other-plane candidates: neighbours of single strictly on the far
+        // side, each against the best so far. Lower / upper pattern of
+        // inside()'s arguments (g0, g1, g2, best, v): the face's, best's
+        // (a same-plane vertex is lower when the face's edge is) and v's.
+        const unsigned face_bits = (lower(g0) ? 1u : 0u) | (lower(g1) ? 2u : 0u) | (lower(g2) ? 4u : 0u);
+        const unsigned v_bit = two_lower ? 0u : 16u;
         const std::uint32_t sl = single - other_off;
         const Sign far_sign = near > 0 ? Sign::Negative : Sign::Positive;
         for (std::uint32_t k = other_adj.start[sl]; k < other_adj.start[sl + 1]; ++k) {
             const std::uint32_t v = other_off + other_adj.neighbor[k];
             if (v == x) continue;
             const Sign side = cross_sign(pt, ph, ps, xy(v), &out_.counters);
-            if (side == far_sign) consider(v, other_adj.edge[k], false);
+            if (side != far_sign) continue;
+            const unsigned bits = face_bits | (best_same == two_lower ? 8u : 0u) | v_bit;
+            if (best == kNone || inside(g0, g1, g2, best, v, bits)) {
+                best = v;
+                best_ref = other_adj.edge[k];
+                best_same = false;
+            }
         }
         if (best == kNone) return;  // a convex-hull face
 
