@@ -22,6 +22,11 @@
 //     rounded differences, two products, one subtraction) and falls back to
 //     orient3d's exact stage. The side of the face's own opposite vertex
 //     follows from the positive orientation of the tetrahedron (no call);
+//   - insphere on the lifted points (z = 0 or 1, three on one plane and two
+//     on the other in every call) is a difference of two 2D incircle
+//     determinants: lifted_insphere_sos (bg_internal.hpp) filters that with
+//     its own error bound, 18 products instead of 40, and leaves everything
+//     else to insphere_sos (265 -> ~90 instructions per call);
 //   - lifted coordinates and ranks are flat arrays built once;
 //   - a T12 is found by the chain of T12 over its lower edge (flat arrays,
 //     a few entries) instead of a hash map keyed by the edge pair;
@@ -210,10 +215,15 @@ private:
         return orient3d(p_[a], p_[b], p_[c], p_[d], &out_.counters);
     }
     /// Is e inside the sphere through a, b, c, d (positively oriented)?
+    /// pattern: bit i set iff the i-th argument is a lower vertex (the
+    /// callers know it from the face; a wrong one would give wrong
+    /// tetrahedra, which test_bg_builder's comparison with the reference
+    /// builder would show — no assert: it would cost what it saves).
     bool inside(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d,
-                std::uint32_t e) {
-        return insphere_sos(p_[a], p_[b], p_[c], p_[d], p_[e], rank_[a], rank_[b], rank_[c],
-                            rank_[d], rank_[e], &out_.counters) == Sign::Positive;
+                std::uint32_t e, unsigned pattern) {
+        return detail::lifted_insphere_sos(p_[a], p_[b], p_[c], p_[d], p_[e], rank_[a], rank_[b],
+                                           rank_[c], rank_[d], rank_[e], pattern,
+                                           &out_.counters) == Sign::Positive;
     }
 
     /// Appends a tetrahedron (and its empty T12 chain link).
@@ -240,7 +250,7 @@ private:
             const std::uint32_t ql = q - nlo_;
             for (std::uint32_t k = adj_hi_.start[ql]; k < adj_hi_.start[ql + 1]; ++k) {
                 const std::uint32_t cand = nlo_ + adj_hi_.neighbor[k];
-                if (inside(b, a, c, q, cand)) {
+                if (inside(b, a, c, q, cand, 7u)) {  // three lower, two upper
                     q = cand;
                     moved = true;
                     break;
@@ -347,29 +357,36 @@ private:
 
         std::uint32_t best = kNone, best_ref = kNone;
         bool best_same = false;
-        auto consider = [&](std::uint32_t v, std::uint32_t ref, bool same_plane) {
-            if (best == kNone || inside(g0, g1, g2, best, v)) {
-                best = v;
-                best_ref = ref;
-                best_same = same_plane;
-            }
-        };
         // Same-plane candidates: the apex of he's triangle lies left of he,
         // the apex across it right; exactly one of them is on the far side.
+        // It is the first candidate: no comparison.
         const std::uint32_t far_he = near > 0 ? same.halfedges[he] : he;
         if (far_he != kNone) {
             const std::uint32_t apex = same_off + same_tri[prev_he(far_he)];
             assert(apex != x);
-            consider(apex, far_he / 3, true);
+            best = apex;
+            best_ref = far_he / 3;
+            best_same = true;
         }
-        // Other-plane candidates: neighbours of single strictly on the far side.
+        // Other-plane candidates: neighbours of single strictly on the far
+        // side, each against the best so far. Lower / upper pattern of
+        // inside()'s arguments (g0, g1, g2, best, v): the face's, best's
+        // (a same-plane vertex is lower when the face's edge is) and v's.
+        const unsigned face_bits = (lower(g0) ? 1u : 0u) | (lower(g1) ? 2u : 0u) | (lower(g2) ? 4u : 0u);
+        const unsigned v_bit = two_lower ? 0u : 16u;
         const std::uint32_t sl = single - other_off;
         const Sign far_sign = near > 0 ? Sign::Negative : Sign::Positive;
         for (std::uint32_t k = other_adj.start[sl]; k < other_adj.start[sl + 1]; ++k) {
             const std::uint32_t v = other_off + other_adj.neighbor[k];
             if (v == x) continue;
             const Sign side = cross_sign(pt, ph, ps, xy(v), &out_.counters);
-            if (side == far_sign) consider(v, other_adj.edge[k], false);
+            if (side != far_sign) continue;
+            const unsigned bits = face_bits | (best_same == two_lower ? 8u : 0u) | v_bit;
+            if (best == kNone || inside(g0, g1, g2, best, v, bits)) {
+                best = v;
+                best_ref = other_adj.edge[k];
+                best_same = false;
+            }
         }
         if (best == kNone) return;  // a convex-hull face
 
