@@ -12,8 +12,8 @@
 // contains no other candidate (insphere_sos) is the neighbour tetrahedron.
 //
 // Cost (callgrind, see bench/README.md). Each decision is the one the first
-// builder (bg_tetra_reference.cpp, the tests' oracle) makes on the same
-// face, but:
+// builder (test/oracle/bg_tetra_reference.cpp, the tests' oracle) makes on
+// the same face, but:
 //   - which side of a face a point lies on is orient3d of lifted points
 //     whose z are 0 or 1; it equals the sign of the 2D cross product
 //     (p2 - p1) x (v - r), r the face's point in v's plane (the plane of the

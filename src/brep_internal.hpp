@@ -152,15 +152,5 @@ inline void corners_by_vertex(const HalfedgeMesh& hm, std::vector<std::uint32_t>
 /// triangles_intersect (brep.hpp) answers, for corners already loaded.
 [[nodiscard]] bool corners_intersect(const Point3 (&t)[3], const Point3 (&u)[3]);
 
-/// The straightforward pair test that triangles_intersect is checked against
-/// (brep_intersect_reference.cpp: every orient3d evaluated, no shortcuts).
-[[nodiscard]] bool triangles_intersect_reference(const TriangleMesh& mesh, std::uint32_t t,
-                                                 std::uint32_t u);
-
-/// The self-intersection report by testing all pairs of overlapping boxes
-/// with the reference pair test: O(n^2), the tests' oracle for
-/// find_self_intersections.
-[[nodiscard]] SelfIntersectionReport find_self_intersections_reference(const TriangleMesh& mesh);
-
 }  // namespace detail
 }  // namespace cmbg

@@ -23,8 +23,8 @@
 //   - a shared edge ab, T = (a, b, p), U = (a, b, q): beyond ab iff the two
 //     are coplanar and p, q lie on the same side of ab;
 //   - three shared corners: the same triangle twice, which counts.
-// The straightforward version of the same cases is brep_intersect_reference.cpp;
-// the tests compare the two.
+// The straightforward version of the same cases is
+// test/oracle/brep_intersect_reference.cpp; the tests compare the two.
 #include <algorithm>
 #include <cmath>
 #include <utility>

@@ -11,6 +11,7 @@
 #include <cstdint>
 
 #include "../src/brep_internal.hpp"
+#include "oracle/brep_intersect_reference.hpp"
 #include "cmbg/brep.hpp"
 #include "test_rng.hpp"
 

@@ -1,7 +1,8 @@
 // brep_intersect_reference.cpp — the straightforward exact pair test and an
-// all-pairs self-intersection report (brep_internal.hpp), kept as the
-// reference that the fast test (brep_intersect_pair.cpp, brep_intersect.cpp)
-// is checked against in the tests. Same definitions as brep.hpp's
+// all-pairs self-intersection report (brep_intersect_reference.hpp), kept
+// out of libcmbg.a as the reference that the fast test
+// (src/brep_intersect_pair.cpp, src/brep_intersect.cpp) is checked against
+// in the tests. Same definitions as brep.hpp's
 // find_self_intersections: corners are shared when their coordinates are
 // equal; closed triangles count when they meet beyond their shared part.
 //   - no shared corner: the closed triangles meet iff an edge of one meets
@@ -16,7 +17,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "brep_internal.hpp"
+#include "brep_intersect_reference.hpp"
+#include "../../src/brep_internal.hpp"
 #include "cmbg/brep.hpp"
 #include "cmbg/predicates.hpp"
 
