@@ -15,15 +15,20 @@
 // triangle, no other candidate was taken in the triangle containing it, it
 // lies strictly outside the diametral circle of every subsegment of its
 // Delaunay cavity (so it cannot encroach on a contour), and the budget
-// kMaxInteriorFraction is not spent. The slice is then triangulated again
-// and every subsegment is checked to still be an edge; interior points near
-// a lost subsegment are dropped and the check repeated (the rings and their
-// Steiner points never change).
+// kMaxInteriorFraction is not spent. The points are then inserted into the
+// slice's triangulation (the incremental kernel, walking from the triangle
+// that held each one; O(k) expected for k points instead of rebuilding all n)
+// and every subsegment is checked to still be an edge. If one was lost, or
+// two points coincide, the old way takes over: triangulate again, drop the
+// interior points near a lost subsegment, repeat (the rings and their
+// Steiner points never change). Both ways end with the same set of
+// triangles (the Delaunay triangulation under incircle_sos is unique).
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <utility>
 
-#include "cmbg/delaunay.hpp"
+#include "delaunay_kernel.hpp"
 
 namespace cmbg::detail {
 namespace {
@@ -105,6 +110,48 @@ bool clear_of_subsegments(const SubdividedSlice& sub, const Triangulation& dt, P
     return true;
 }
 
+/// An interior point taken: where, its owner contour, and the triangle of
+/// the first triangulation that holds it (a walk start).
+struct Accepted {
+    Point2 point;
+    std::uint32_t owner;
+    TriangleIndex at;
+};
+
+/// Inserts the accepted points (ids from sub.ring_point_count on, in order)
+/// into dt, the Delaunay triangulation of the ring points, with the
+/// incremental kernel. Returns true with dt the Delaunay triangulation of all
+/// the points when none coincides with another and every subsegment is still
+/// an edge; false otherwise (dt is then consumed). The triangulation equals
+/// triangulate() of all the points as a set of triangles (incircle_sos makes
+/// it unique), only numbered differently.
+bool insert_into(const SubdividedSlice& sub, const std::vector<Accepted>& accepted, Triangulation& dt) {
+    assert(sub.points.size() == sub.ring_point_count);
+    DelaunayKernel kernel(sub.ring_point_count + accepted.size(), true);
+    kernel.adopt(sub.points, std::move(dt));
+    for (std::size_t i = 0; i < accepted.size(); ++i) {
+        const auto id = static_cast<VertexIndex>(sub.ring_point_count + i);
+        if (!kernel.insert(id, accepted[i].point, 3 * accepted[i].at).inserted) return false;
+    }
+    for (VertexIndex v = 0; v < sub.ring_point_count; ++v)
+        if (sub.next[v] != kNone && kernel.find_edge(v, sub.next[v]) == kNone) return false;
+    kernel.finish(dt);
+    return true;
+}
+
+/// Appends the accepted points to sub as interior vertices of their owners.
+void append_interior(SubdividedSlice& sub, const std::vector<Accepted>& accepted, std::size_t nc) {
+    sub.points.resize(sub.ring_point_count);
+    for (const Accepted& a : accepted) {
+        sub.points.push_back(a.point);
+        sub.contour_of.push_back(a.owner);
+        sub.next.push_back(kNone);
+        ++sub.interior_offsets[a.owner + 1];
+    }
+    for (std::size_t c = 0; c < nc; ++c) sub.interior_offsets[c + 1] += sub.interior_offsets[c];
+    for (VertexIndex v = sub.ring_point_count; v < sub.points.size(); ++v) sub.interior_vertices.push_back(v);
+}
+
 }  // namespace
 
 void add_interior_points(const Slice& slice, ConformingSlice& cs) {
@@ -140,7 +187,7 @@ void add_interior_points(const Slice& slice, ConformingSlice& cs) {
         static_cast<std::size_t>(kMaxInteriorFraction * static_cast<double>(sub.ring_point_count));
     std::vector<std::uint8_t> taken(dt0.triangle_count(), 0);
     std::vector<TriangleIndex> cavity;
-    std::vector<std::pair<Point2, std::uint32_t>> accepted;  // point, owner
+    std::vector<Accepted> accepted;
     for (const Candidate& k : cands) {
         if (accepted.size() >= budget) break;
         const Point2 c = circumcenter(sub.points, dt0, k.t);
@@ -151,12 +198,17 @@ void add_interior_points(const Slice& slice, ConformingSlice& cs) {
         for (int i = 0; i < 3; ++i) at_vertex |= sub.points[dt0.triangles[3 * u + i]] == c;
         if (at_vertex || !clear_of_subsegments(sub, dt0, c, u, cavity)) continue;
         taken[u] = 1;
-        accepted.push_back({c, owner[k.t]});
+        accepted.push_back({c, owner[k.t], u});
     }
     if (accepted.empty()) return;
     // Interior ids grouped by owner, in acceptance order within an owner.
     std::stable_sort(accepted.begin(), accepted.end(),
-                     [](const auto& x, const auto& y) { return x.second < y.second; });
+                     [](const Accepted& x, const Accepted& y) { return x.owner < y.owner; });
+    if (insert_into(sub, accepted, cs.dt)) {
+        append_interior(sub, accepted, nc);
+        cs.stats.interior_points = accepted.size();
+        return;
+    }
 
     // Triangulate again with the interior points; drop those that cost a
     // subsegment its edge (not expected after the diametral test, but a
@@ -165,7 +217,7 @@ void add_interior_points(const Slice& slice, ConformingSlice& cs) {
     for (int round = 0; round <= kMaxRepairRounds; ++round) {
         sub.points.resize(sub.ring_point_count);
         sub.points.reserve(sub.ring_point_count + accepted.size());
-        for (const auto& a : accepted) sub.points.push_back(a.first);
+        for (const Accepted& a : accepted) sub.points.push_back(a.point);
         dt = triangulate(sub.points);
         std::vector<std::pair<Point2, Point2>> lost;  // diametral discs of lost subsegments
         for (VertexIndex v = 0; v < sub.ring_point_count; ++v)
@@ -186,23 +238,15 @@ void add_interior_points(const Slice& slice, ConformingSlice& cs) {
         for (std::size_t i = 0; i < accepted.size(); ++i)
             for (const auto& [a, b] : lost) {
                 const Point2 m{(a.x + b.x) / 2, (a.y + b.y) / 2};
-                if (dist2(accepted[i].first, m) <= 4.0 * dist2(a, b)) drop[i] = 1;
+                if (dist2(accepted[i].point, m) <= 4.0 * dist2(a, b)) drop[i] = 1;
             }
-        std::vector<std::pair<Point2, std::uint32_t>> kept;
+        std::vector<Accepted> kept;
         for (std::size_t i = 0; i < accepted.size(); ++i)
             if (!drop[i]) kept.push_back(accepted[i]);
         if (kept.size() == accepted.size()) kept.clear();  // nothing identified: give all up
         accepted.swap(kept);
     }
-    sub.points.resize(sub.ring_point_count);
-    for (const auto& a : accepted) {
-        sub.points.push_back(a.first);
-        sub.contour_of.push_back(a.second);
-        sub.next.push_back(kNone);
-        ++sub.interior_offsets[a.second + 1];
-    }
-    for (std::size_t c = 0; c < nc; ++c) sub.interior_offsets[c + 1] += sub.interior_offsets[c];
-    for (VertexIndex v = sub.ring_point_count; v < sub.points.size(); ++v) sub.interior_vertices.push_back(v);
+    append_interior(sub, accepted, nc);
     cs.dt = std::move(dt);  // verified above for exactly these points
     cs.stats.interior_points = accepted.size();
 }

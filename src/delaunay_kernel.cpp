@@ -90,6 +90,40 @@ bool DelaunayKernel::build(const std::vector<Point2>& points, const std::vector<
     return true;
 }
 
+void DelaunayKernel::adopt(const std::vector<Point2>& points, Triangulation&& dt) {
+    assert(dt.triangle_count() > 0 && dt.vertex_edge.size() == points.size());
+    const std::size_t n = points.size();
+    pts_ = points;
+    gid_.resize(n);
+    for (std::size_t v = 0; v < n; ++v) gid_[v] = static_cast<VertexIndex>(v);
+    if (n > point_count_) point_count_ = n;
+    if (track_) {
+        lid_ = gid_;
+        vertex_edge_ = std::move(dt.vertex_edge);
+    }
+    tri_ = std::move(dt.triangles);
+    twin_ = std::move(dt.halfedges);
+    dt = Triangulation{};
+    // Every hull halfedge u -> v gets its ghost (v, u, G); ghost_from[u] is
+    // the ghost of the hull edge leaving u, whose G -> v side meets the
+    // v -> G side of the ghost of the next hull edge.
+    const auto real_halfedges = static_cast<HalfedgeIndex>(tri_.size());
+    std::vector<TriangleIndex> ghost_from(n, kNone);
+    for (HalfedgeIndex e = 0; e < real_halfedges; ++e) {
+        if (twin_[e] != kNone) continue;
+        const VertexIndex u = tri_[e], v = tri_[next_halfedge(e)];
+        const TriangleIndex g = new_triangle(v, u, kGhost);
+        link(e, 3 * g);
+        ghost_from[u] = g;
+    }
+    for (TriangleIndex g = real_halfedges / 3; g < tri_.size() / 3; ++g) {
+        const VertexIndex v = tri_[3 * g];  // the hull edge is u -> v
+        assert(ghost_from[v] != kNone);
+        link(3 * g + 2, 3 * ghost_from[v] + 1);
+    }
+    last_ = 0;
+}
+
 InsertResult DelaunayKernel::insert(VertexIndex gv, Point2 p, HalfedgeIndex hint) {
     removed_.clear();
     PredicateCounters* pc = &counters.predicates;

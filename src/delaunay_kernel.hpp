@@ -54,6 +54,12 @@ public:
     /// kernel empty) when all points are collinear or equal.
     bool build(const std::vector<Point2>& points, const std::vector<VertexIndex>& order);
 
+    /// Starts from a finished triangulation dt of points (caller ids =
+    /// indices into points, every point a vertex, at least one triangle):
+    /// takes over dt's arrays and closes the hull with ghost triangles, so
+    /// that insert() continues where the build that made dt stopped. O(n).
+    void adopt(const std::vector<Point2>& points, Triangulation&& dt);
+
     /// Inserts the caller's vertex v at p; the walk starts in the triangle of
     /// halfedge hint (kNone: the last created triangle).
     InsertResult insert(VertexIndex v, Point2 p, HalfedgeIndex hint = kNone);

@@ -69,7 +69,14 @@ Error prepare_slice(Slice& slice, int index, const ReconstructOptions& options,
     Result<ConformingSlice> conf = subdivide_slice(slice, index, co);
     if (!conf.ok()) return conf.error;
     out.conforming = std::move(conf.value);
-    if (options.trace) detail::trace_slice(out, options.trace->slices[static_cast<std::size_t>(index)]);
+    if (options.trace) {
+        // The teaching report draws the slice DT's edges in triangle order;
+        // add_interior_points numbers them by incremental insertion, the
+        // report was made from a rebuild (same triangles): keep its bytes.
+        if (out.conforming.stats.interior_points > 0)
+            out.conforming.dt = triangulate(out.conforming.sub.points);
+        detail::trace_slice(out, options.trace->slices[static_cast<std::size_t>(index)]);
+    }
     // The slabs triangulate subsets of the slice (triangulate_subset); the
     // whole slice's DT is not used again.
     out.conforming.dt = Triangulation{};

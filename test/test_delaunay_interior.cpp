@@ -1,6 +1,8 @@
 // Tests of the interior points of a conforming slice (delaunay_interior.cpp).
 #include <doctest/doctest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "cmbg/delaunay.hpp"
@@ -25,9 +27,49 @@ PolygonWithHoles region_of(const Slice& s, std::uint32_t c) {
     return polygon_with_holes(s, f, c);
 }
 
+/// The triangles of dt as vertex triples rotated to start at the smallest
+/// id (orientation kept), sorted: equal for equal triangulations.
+std::vector<std::array<VertexIndex, 3>> triangle_set(const Triangulation& dt) {
+    std::vector<std::array<VertexIndex, 3>> out;
+    for (TriangleIndex t = 0; t < dt.triangle_count(); ++t) {
+        std::array<VertexIndex, 3> v{dt.triangles[3 * t], dt.triangles[3 * t + 1], dt.triangles[3 * t + 2]};
+        std::rotate(v.begin(), std::min_element(v.begin(), v.end()), v.end());
+        out.push_back(v);
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
 }  // namespace
 
 TEST_SUITE("delaunay") {
+
+TEST_CASE("interior points: the incremental triangulation is the one a rebuild gives") {
+    // add_interior_points inserts its points into the ring triangulation;
+    // the result must be the Delaunay triangulation of all the points, the
+    // same triangles as triangulate() from scratch (and a valid one).
+    std::vector<Slice> slices(4);
+    slices[0].contours.push_back(shapes::circle(0, 0, 1.0, 32));
+    slices[1].contours.push_back(shapes::wobbly_circle(0, 0, 2.0, 200, 0.05, 7));
+    slices[1].contours.push_back(shapes::circle(0.2, 0.1, 0.8, 60, 0.3));
+    slices[2].contours.push_back(shapes::circle(0, 0, 3.0, 40));
+    slices[2].contours.push_back(shapes::circle(0, 0, 2.0, 40, 0.05));
+    slices[2].contours.push_back(shapes::circle(0, 0, 1.0, 24, 0.1));
+    for (int k = 0; k < 5; ++k) slices[3].contours.push_back(shapes::wobbly_circle(3.0 * k, 0, 1.0, 90, 0.1, 11 + k));
+    for (Slice& s : slices) {
+        std::vector<Repair> repairs;
+        const Forest f = build_forest(s);
+        (void)normalize_orientation(s, f, 0, repairs);
+        const ConformingSlice cs = conform_with_interior(s);
+        REQUIRE(cs.sub.interior_count() > 0);
+        CHECK(check(cs.sub.points, cs.dt) == "");
+        CHECK(check_conforming(cs.sub, cs.dt) == "");
+        const Triangulation rebuilt = triangulate(cs.sub.points);
+        CHECK(rebuilt.duplicates.empty());
+        CHECK(triangle_set(cs.dt) == triangle_set(rebuilt));
+        CHECK(cs.dt.hull.size() == rebuilt.hull.size());
+    }
+}
 
 TEST_CASE("interior points: a regular polygon gets points inside, the rings stay conforming") {
     Slice s;
