@@ -13,6 +13,13 @@
 // computation is in floating point but deliberately conservative (a margin
 // of kGridMargin cells on every side), and every proposed pair is decided by
 // exact orient2d signs in classify_pair.
+//
+// Small inputs (up to kSweepMaxEdges edges; the mapping asks for the
+// overlaps of many regions of a few hundred vertices, where setting up the
+// grid cost more than the exact tests) sweep the edge boxes by their left
+// ends instead and propose exactly the pairs of boxes that meet. Either set
+// holds every pair of edges with a common point, and classify_pair adds
+// nothing for the others, so the arrangement does not depend on the path.
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -32,6 +39,9 @@ constexpr double kMinCellRelative = 0x1p-40;
 /// errors of the span computation are below 2^-40 cells, so an edge is never
 /// left out of a cell it touches.
 constexpr double kGridMargin = 1.0 / 64.0;
+/// Up to this many edges (both sides together) candidate_pairs sweeps the
+/// edge boxes instead of building the grid (see clip_internal.hpp).
+constexpr std::size_t kSweepMaxEdges = 1024;
 
 /// One grid entry: a cell and an edge of one side (side in the top bit).
 struct Entry {
@@ -146,6 +156,65 @@ RingSet flatten(Polys region) {
 }
 
 std::vector<std::uint64_t> candidate_pairs(const RingSet& a, const RingSet& b) {
+    if (a.pts.size() + b.pts.size() <= kSweepMaxEdges) return candidate_pairs_sweep(a, b);
+    return candidate_pairs_grid(a, b);
+}
+
+std::vector<std::uint64_t> candidate_pairs_sweep(const RingSet& a, const RingSet& b) {
+    std::vector<std::uint64_t> pairs;
+    const Box2 common = intersection(a.box, b.box);
+    if (common.empty()) return pairs;
+    // The boxes of the edges that reach the common box (only those can meet
+    // a box of the other side), each side sorted by left end.
+    struct Span {
+        Box2 box;
+        Index edge;
+    };
+    std::vector<Span> spans[2];
+    const RingSet* sides[2] = {&a, &b};
+    for (int s = 0; s < 2; ++s) {
+        const RingSet& r = *sides[s];
+        spans[s].reserve(r.pts.size());
+        for (Index e = 0; e < r.pts.size(); ++e) {
+            const Box2 eb = edge_box(r, e);
+            if (boxes_meet(eb, common)) spans[s].push_back({eb, e});
+        }
+        std::sort(spans[s].begin(), spans[s].end(), [](const Span& x, const Span& y) {
+            return x.box.lo.x < y.box.lo.x || (x.box.lo.x == y.box.lo.x && x.edge < y.edge);
+        });
+    }
+    // Merge both lists by left end; a box entering meets, of the other
+    // side's active boxes (entered, right end not left of this left end),
+    // those whose y ranges overlap. A box whose right end is left of the
+    // current left end can meet no later box: it leaves.
+    std::vector<Index> active[2];  // indices into spans
+    std::size_t next[2] = {0, 0};
+    while (next[0] < spans[0].size() || next[1] < spans[1].size()) {
+        const int s = next[1] >= spans[1].size() ||
+                              (next[0] < spans[0].size() && spans[0][next[0]].box.lo.x <= spans[1][next[1]].box.lo.x)
+                          ? kSideA
+                          : kSideB;
+        const Span& x = spans[s][next[s]++];
+        const int o = other(s);
+        std::vector<Index>& act = active[o];
+        std::size_t kept = 0;
+        for (const Index k : act) {
+            const Span& y = spans[o][k];
+            if (y.box.hi.x < x.box.lo.x) continue;
+            act[kept++] = k;
+            if (y.box.lo.y <= x.box.hi.y && x.box.lo.y <= y.box.hi.y) {
+                const Index ea = s == kSideA ? x.edge : y.edge, eb = s == kSideA ? y.edge : x.edge;
+                pairs.push_back(static_cast<std::uint64_t>(ea) << 32 | eb);
+            }
+        }
+        act.resize(kept);
+        active[s].push_back(static_cast<Index>(&x - spans[s].data()));
+    }
+    std::sort(pairs.begin(), pairs.end());  // each pair found once
+    return pairs;
+}
+
+std::vector<std::uint64_t> candidate_pairs_grid(const RingSet& a, const RingSet& b) {
     std::vector<std::uint64_t> pairs;
     const Box2 common = intersection(a.box, b.box);
     if (common.empty()) return pairs;

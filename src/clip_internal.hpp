@@ -91,8 +91,24 @@ struct Arrangement {
     std::uint64_t candidate_pairs = 0;  ///< edge pairs tested exactly (for the bench)
 };
 
-/// Phase 1: candidate edge pairs (a_edge << 32 | b_edge), sorted, unique.
+/// Phase 1: candidate edge pairs (a_edge << 32 | b_edge), sorted, unique:
+/// every pair of edges that share a point, and possibly some that do not
+/// (classify_pair decides, exactly; a pair that does not meet adds nothing,
+/// so any such superset in this order gives the same arrangement). Small
+/// inputs (kSweepMaxEdges edges in all, the mapping's overlap areas) take
+/// candidate_pairs_sweep, larger ones candidate_pairs_grid.
 [[nodiscard]] std::vector<std::uint64_t> candidate_pairs(const RingSet& a, const RingSet& b);
+
+/// Exactly the pairs whose closed edge boxes meet, by a sweep over the
+/// boxes sorted by left end: O(n log n + k) for k pairs of boxes whose x
+/// ranges overlap, which can be quadratic (many edges over one x range), so
+/// only used below a fixed input size, where that bound is a constant; no
+/// grid set-up, which dominates for rings of a few hundred edges.
+[[nodiscard]] std::vector<std::uint64_t> candidate_pairs_sweep(const RingSet& a, const RingSet& b);
+
+/// The pairs of edge boxes that meet within a cell of a sparse grid
+/// (clip_crossings.cpp): O((n + k) log n) for edges of similar lengths.
+[[nodiscard]] std::vector<std::uint64_t> candidate_pairs_grid(const RingSet& a, const RingSet& b);
 
 /// Phase 1, exact: appends the contacts of edge ea of a with edge eb of b.
 /// Proper crossings go to `crossings` (one node each, positions
