@@ -82,17 +82,20 @@ struct ActiveSegment {
 };
 
 /// Strict-weak order of active segments and heterogeneous lookup by a point:
-/// "segment below point" iff the point lies strictly left of a -> b.
+/// "segment below point" iff the point lies strictly left of a -> b. A point
+/// at an endpoint is on the segment (exactly: a zero determinant) without
+/// orient2d, whose filter cannot certify a zero and would take the exact
+/// stage: the lookup at an event meets the edge ending there every time.
 struct SegmentOrder {
     using is_transparent = void;
     bool operator()(const ActiveSegment& x, const ActiveSegment& y) const {
         return segment_below(x.a, x.b, y.a, y.b);
     }
     bool operator()(const ActiveSegment& x, Point2 p) const {
-        return orient2d(x.a, x.b, p) == Sign::Positive;
+        return p != x.a && p != x.b && orient2d(x.a, x.b, p) == Sign::Positive;
     }
     bool operator()(Point2 p, const ActiveSegment& x) const {
-        return orient2d(x.a, x.b, p) == Sign::Negative;
+        return p != x.a && p != x.b && orient2d(x.a, x.b, p) == Sign::Negative;
     }
 };
 

@@ -185,7 +185,8 @@ Error sweep_slice(const Slice& slice, int s, const SweepInput& in) {
         const std::uint32_t ein = in.edge_in(g), eout = in.edge_out(g);
         // 1. Does p lie on an active edge other than its own?
         for (auto it = status.first_not_below(p); it != status.end(); ++it) {
-            if (orient2d(it->a, it->b, p) != Sign::Zero) break;
+            // (p at an endpoint is on the segment: no exact orient2d of a zero)
+            if (p != it->a && p != it->b && orient2d(it->a, it->b, p) != Sign::Zero) break;
             if (it->id == ein || it->id == eout) continue;
             const detail::SweepSegment& t = in.segments[it->id];
             // Name a collinear overlap as such (an incident edge lying along t).
