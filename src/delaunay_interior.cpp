@@ -86,28 +86,40 @@ double dist2(Point2 a, Point2 b) { return (a.x - b.x) * (a.x - b.x) + (a.y - b.y
 
 /// Does c stay clear of every subsegment's diametral circle in its cavity
 /// (the triangles whose circumcircle holds c), starting from triangle u?
+/// in_cavity (per triangle, all zero) marks the cavity's triangles while
+/// it grows and is all zero again on return.
 bool clear_of_subsegments(const SubdividedSlice& sub, const Triangulation& dt, Point2 c,
-                          TriangleIndex u, std::vector<TriangleIndex>& cavity) {
+                          TriangleIndex u, std::vector<TriangleIndex>& cavity,
+                          std::vector<std::uint8_t>& in_cavity) {
     cavity.assign(1, u);
-    for (std::size_t k = 0; k < cavity.size(); ++k) {
-        if (cavity.size() > kMaxCavity) return false;
-        const TriangleIndex t = cavity[k];
-        for (HalfedgeIndex e = 3 * t; e < 3 * t + 3; ++e) {
-            const VertexIndex a = dt.triangles[e], b = dt.triangles[next_halfedge(e)];
-            if (sub.is_subsegment(a, b)) {
-                if (dot2d(sub.points[a], sub.points[b], c) != Sign::Positive) return false;
-                continue;
+    in_cavity[u] = 1;
+    const auto grow = [&]() {
+        for (std::size_t k = 0; k < cavity.size(); ++k) {
+            if (cavity.size() > kMaxCavity) return false;
+            const TriangleIndex t = cavity[k];
+            for (HalfedgeIndex e = 3 * t; e < 3 * t + 3; ++e) {
+                const VertexIndex a = dt.triangles[e], b = dt.triangles[next_halfedge(e)];
+                if (sub.is_subsegment(a, b)) {
+                    if (dot2d(sub.points[a], sub.points[b], c) != Sign::Positive) return false;
+                    continue;
+                }
+                const HalfedgeIndex f = dt.halfedges[e];
+                if (f == kNone) continue;
+                const TriangleIndex g = triangle_of(f);
+                if (in_cavity[g]) continue;
+                const Point2 p = sub.points[dt.triangles[3 * g]], q = sub.points[dt.triangles[3 * g + 1]],
+                             r = sub.points[dt.triangles[3 * g + 2]];
+                if (incircle(p, q, r, c) != Sign::Negative) {  // on the circle counts
+                    cavity.push_back(g);
+                    in_cavity[g] = 1;
+                }
             }
-            const HalfedgeIndex f = dt.halfedges[e];
-            if (f == kNone) continue;
-            const TriangleIndex g = triangle_of(f);
-            if (std::find(cavity.begin(), cavity.end(), g) != cavity.end()) continue;
-            const Point2 p = sub.points[dt.triangles[3 * g]], q = sub.points[dt.triangles[3 * g + 1]],
-                         r = sub.points[dt.triangles[3 * g + 2]];
-            if (incircle(p, q, r, c) != Sign::Negative) cavity.push_back(g);  // on the circle counts
         }
-    }
-    return true;
+        return true;
+    };
+    const bool clear = grow();
+    for (const TriangleIndex t : cavity) in_cavity[t] = 0;
+    return clear;
 }
 
 /// An interior point taken: where, its owner contour, and the triangle of
@@ -187,6 +199,7 @@ void add_interior_points(const Slice& slice, ConformingSlice& cs) {
         static_cast<std::size_t>(kMaxInteriorFraction * static_cast<double>(sub.ring_point_count));
     std::vector<std::uint8_t> taken(dt0.triangle_count(), 0);
     std::vector<TriangleIndex> cavity;
+    std::vector<std::uint8_t> in_cavity(dt0.triangle_count(), 0);
     std::vector<Accepted> accepted;
     for (const Candidate& k : cands) {
         if (accepted.size() >= budget) break;
@@ -196,7 +209,7 @@ void add_interior_points(const Slice& slice, ConformingSlice& cs) {
         if (u == kNone || owner[u] != owner[k.t] || taken[u]) continue;
         bool at_vertex = false;
         for (int i = 0; i < 3; ++i) at_vertex |= sub.points[dt0.triangles[3 * u + i]] == c;
-        if (at_vertex || !clear_of_subsegments(sub, dt0, c, u, cavity)) continue;
+        if (at_vertex || !clear_of_subsegments(sub, dt0, c, u, cavity, in_cavity)) continue;
         taken[u] = 1;
         accepted.push_back({c, owner[k.t], u});
     }
