@@ -39,34 +39,53 @@ constexpr std::uint32_t hilbert_level(std::uint32_t bx, std::uint32_t by, std::u
     return (3u * bx) ^ by;
 }
 
-/// Two levels at once: entry [state * 16 + (x1 y1 x0 y0 bits)] holds the
-/// two digits (low 4 bits) and the next state (bits 4-5).
+/// Levels of the curve one table step consumes.
+constexpr int kTableLevels = 4;
+constexpr std::uint32_t kTableInputs = 1u << (2 * kTableLevels);  // (x, y) bits of 4 levels
+
+/// kTableLevels levels at once: entry [state * 256 + (x3 y3 x2 y2 x1 y1 x0 y0
+/// bits)] holds the four digits (low 8 bits) and the next state (bits 8-9).
 struct HilbertTable {
-    std::uint8_t step[64] = {};
+    std::uint16_t step[4 * kTableInputs] = {};
     constexpr HilbertTable() {
         for (std::uint32_t st = 0; st < 4; ++st) {
-            for (std::uint32_t in = 0; in < 16; ++in) {
-                std::uint32_t s2 = st;
-                const std::uint32_t d1 = hilbert_level((in >> 3) & 1u, (in >> 2) & 1u, s2);
-                const std::uint32_t d0 = hilbert_level((in >> 1) & 1u, in & 1u, s2);
-                step[st * 16 + in] = static_cast<std::uint8_t>((s2 << 4) | (d1 << 2) | d0);
+            for (std::uint32_t in = 0; in < kTableInputs; ++in) {
+                std::uint32_t s2 = st, digits = 0;
+                for (int level = kTableLevels - 1; level >= 0; --level) {
+                    const std::uint32_t bx = (in >> (2 * level + 1)) & 1u, by = (in >> (2 * level)) & 1u;
+                    digits = (digits << 2) | hilbert_level(bx, by, s2);
+                }
+                step[st * kTableInputs + in] = static_cast<std::uint16_t>((s2 << 8) | digits);
             }
         }
     }
 };
 constexpr HilbertTable kHilbertTable{};
-static_assert(kHilbertBits % 2 == 0, "the table consumes two levels per step");
+static_assert(kHilbertBits % kTableLevels == 0, "the table consumes four levels per step");
 
-/// Distance along the Hilbert curve of cell (x, y) of a 2^kHilbertBits grid.
+/// The bits of v (below 2^24) spread to the even bit positions.
+constexpr std::uint64_t spread_bits(std::uint32_t v) {
+    std::uint64_t x = v;
+    x = (x | (x << 16)) & 0x0000ffff0000ffffull;
+    x = (x | (x << 8)) & 0x00ff00ff00ff00ffull;
+    x = (x | (x << 4)) & 0x0f0f0f0f0f0f0f0full;
+    x = (x | (x << 2)) & 0x3333333333333333ull;
+    x = (x | (x << 1)) & 0x5555555555555555ull;
+    return x;
+}
+
+/// Distance along the Hilbert curve of cell (x, y) of a 2^kHilbertBits grid:
+/// the bits interleaved (x above y at every level), then the state machine
+/// four levels per step, most significant first.
 std::uint64_t hilbert_key(std::uint32_t x, std::uint32_t y) {
+    const std::uint64_t interleaved = (spread_bits(x) << 1) | spread_bits(y);
     std::uint64_t d = 0;
     std::uint32_t state = 0;
-    for (int i = kHilbertBits - 2; i >= 0; i -= 2) {
-        const std::uint32_t in = (((x >> (i + 1)) & 1u) << 3) | (((y >> (i + 1)) & 1u) << 2) |
-                                 (((x >> i) & 1u) << 1) | ((y >> i) & 1u);
-        const std::uint32_t e = kHilbertTable.step[state * 16 + in];
-        d = (d << 4) | (e & 0xfu);
-        state = e >> 4;
+    for (int i = kHilbertBits - kTableLevels; i >= 0; i -= kTableLevels) {
+        const auto in = static_cast<std::uint32_t>(interleaved >> (2 * i)) & (kTableInputs - 1);
+        const std::uint32_t e = kHilbertTable.step[state * kTableInputs + in];
+        d = (d << (2 * kTableLevels)) | (e & 0xffu);
+        state = e >> 8;
     }
     return d;
 }
