@@ -164,54 +164,69 @@ std::vector<std::uint64_t> candidate_pairs_sweep(const RingSet& a, const RingSet
     std::vector<std::uint64_t> pairs;
     const Box2 common = intersection(a.box, b.box);
     if (common.empty()) return pairs;
-    // The boxes of the edges that reach the common box (only those can meet
-    // a box of the other side), each side sorted by left end.
-    struct Span {
-        Box2 box;
+    // Per side: every edge's box, and the edges whose box reaches the common
+    // box (only those can meet a box of the other side) by left end.
+    struct Start {
+        double x;
         Index edge;
     };
-    std::vector<Span> spans[2];
+    std::vector<Box2> boxes[2];
+    std::vector<Start> starts[2];
     const RingSet* sides[2] = {&a, &b};
     for (int s = 0; s < 2; ++s) {
         const RingSet& r = *sides[s];
-        spans[s].reserve(r.pts.size());
-        for (Index e = 0; e < r.pts.size(); ++e) {
-            const Box2 eb = edge_box(r, e);
-            if (boxes_meet(eb, common)) spans[s].push_back({eb, e});
-        }
-        std::sort(spans[s].begin(), spans[s].end(), [](const Span& x, const Span& y) {
-            return x.box.lo.x < y.box.lo.x || (x.box.lo.x == y.box.lo.x && x.edge < y.edge);
+        boxes[s].resize(r.pts.size());
+        starts[s].reserve(r.pts.size());
+        for (Index ring = 0; ring < r.rings(); ++ring)
+            for (Index e = r.ring_begin[ring]; e < r.ring_begin[ring + 1]; ++e) {
+                Box2& eb = boxes[s][e];
+                eb.add(r.pts[e]);
+                eb.add(r.pts[e + 1 < r.ring_begin[ring + 1] ? e + 1 : r.ring_begin[ring]]);
+                if (boxes_meet(eb, common)) starts[s].push_back({eb.lo.x, e});
+            }
+        std::sort(starts[s].begin(), starts[s].end(), [](const Start& x, const Start& y) {
+            return x.x < y.x || (x.x == y.x && x.edge < y.edge);
         });
     }
     // Merge both lists by left end; a box entering meets, of the other
     // side's active boxes (entered, right end not left of this left end),
     // those whose y ranges overlap. A box whose right end is left of the
     // current left end can meet no later box: it leaves.
-    std::vector<Index> active[2];  // indices into spans
+    std::vector<Index> active[2];  // edges
     std::size_t next[2] = {0, 0};
-    while (next[0] < spans[0].size() || next[1] < spans[1].size()) {
-        const int s = next[1] >= spans[1].size() ||
-                              (next[0] < spans[0].size() && spans[0][next[0]].box.lo.x <= spans[1][next[1]].box.lo.x)
+    while (next[0] < starts[0].size() || next[1] < starts[1].size()) {
+        const int s = next[1] >= starts[1].size() ||
+                              (next[0] < starts[0].size() && starts[0][next[0]].x <= starts[1][next[1]].x)
                           ? kSideA
                           : kSideB;
-        const Span& x = spans[s][next[s]++];
+        const Index ex = starts[s][next[s]++].edge;
+        const Box2& x = boxes[s][ex];
         const int o = other(s);
         std::vector<Index>& act = active[o];
         std::size_t kept = 0;
-        for (const Index k : act) {
-            const Span& y = spans[o][k];
-            if (y.box.hi.x < x.box.lo.x) continue;
-            act[kept++] = k;
-            if (y.box.lo.y <= x.box.hi.y && x.box.lo.y <= y.box.hi.y) {
-                const Index ea = s == kSideA ? x.edge : y.edge, eb = s == kSideA ? y.edge : x.edge;
+        for (const Index ey : act) {
+            const Box2& y = boxes[o][ey];
+            if (y.hi.x < x.lo.x) continue;
+            act[kept++] = ey;
+            if (y.lo.y <= x.hi.y && x.lo.y <= y.hi.y) {
+                const Index ea = s == kSideA ? ex : ey, eb = s == kSideA ? ey : ex;
                 pairs.push_back(static_cast<std::uint64_t>(ea) << 32 | eb);
             }
         }
         act.resize(kept);
-        active[s].push_back(static_cast<Index>(&x - spans[s].data()));
+        active[s].push_back(ex);
     }
-    std::sort(pairs.begin(), pairs.end());  // each pair found once
-    return pairs;
+    // Each pair was found once; into (a edge, b edge) order by a counting
+    // sort on the a edge, then the few b edges of each a edge.
+    std::vector<Index> begin(a.pts.size() + 1, 0);
+    for (const std::uint64_t key : pairs) ++begin[(key >> 32) + 1];
+    for (std::size_t e = 0; e < a.pts.size(); ++e) begin[e + 1] += begin[e];
+    std::vector<std::uint64_t> sorted(pairs.size());
+    for (const std::uint64_t key : pairs) sorted[begin[key >> 32]++] = key;
+    // begin[e] is now the end of edge e's bucket, the start of edge e + 1's.
+    for (std::size_t e = 0, lo = 0; e < a.pts.size(); lo = begin[e++])
+        if (begin[e] - lo > 1) std::sort(sorted.begin() + static_cast<std::ptrdiff_t>(lo), sorted.begin() + begin[e]);
+    return sorted;
 }
 
 std::vector<std::uint64_t> candidate_pairs_grid(const RingSet& a, const RingSet& b) {
