@@ -440,30 +440,33 @@ void DelaunayKernel::finish(Triangulation& out) {
     TriangleIndex count = 0;
     for (TriangleIndex t = 0; t < nt; ++t)
         if (!is_ghost(t)) remap[t] = count++;
-    // Compact in place: a triangle only moves down, and remap is separate.
+    // Compact in place (a triangle only moves down, and remap is separate);
+    // on the way, vertex_edge[v] = the hull halfedge leaving v if any, else
+    // the first halfedge leaving v, and the smallest hull vertex.
+    out.vertex_edge.assign(point_count_, kNone);
+    VertexIndex hull_start = kNone;
     for (TriangleIndex t = 0; t < nt; ++t) {
         if (remap[t] == kNone) continue;
         for (int k = 0; k < 3; ++k) {
             const HalfedgeIndex e = 3 * t + k, ne = 3 * remap[t] + k;
-            tri_[ne] = gid_[tri_[e]];
+            const VertexIndex v = gid_[tri_[e]];
+            tri_[ne] = v;
             const HalfedgeIndex old = twin_[e];
-            twin_[ne] = remap[triangle_of(old)] == kNone ? kNone : 3 * remap[triangle_of(old)] + old % 3;
-
+            const TriangleIndex across = remap[triangle_of(old)];
+            const HalfedgeIndex tw = across == kNone ? kNone : 3 * across + old % 3;
+            twin_[ne] = tw;
+            if (tw == kNone) {
+                out.vertex_edge[v] = ne;
+                hull_start = std::min(hull_start, v);
+            } else if (out.vertex_edge[v] == kNone) {
+                out.vertex_edge[v] = ne;
+            }
         }
     }
     tri_.resize(3 * static_cast<std::size_t>(count));
     twin_.resize(3 * static_cast<std::size_t>(count));
     out.triangles = std::move(tri_);
     out.halfedges = std::move(twin_);
-    out.vertex_edge.assign(point_count_, kNone);
-    for (HalfedgeIndex e = 0; e < out.triangles.size(); ++e)
-        if (out.vertex_edge[out.triangles[e]] == kNone) out.vertex_edge[out.triangles[e]] = e;
-    VertexIndex hull_start = kNone;
-    for (HalfedgeIndex e = 0; e < out.triangles.size(); ++e) {
-        if (out.halfedges[e] != kNone) continue;
-        out.vertex_edge[out.triangles[e]] = e;
-        hull_start = std::min(hull_start, out.triangles[e]);
-    }
     out.hull.clear();
     if (hull_start != kNone) {
         VertexIndex v = hull_start;
