@@ -90,6 +90,40 @@ bool DelaunayKernel::build(const std::vector<Point2>& points, const std::vector<
     return true;
 }
 
+void DelaunayKernel::adopt(const std::vector<Point2>& points, Triangulation&& dt) {
+    assert(dt.triangle_count() > 0 && dt.vertex_edge.size() == points.size());
+    const std::size_t n = points.size();
+    pts_ = points;
+    gid_.resize(n);
+    for (std::size_t v = 0; v < n; ++v) gid_[v] = static_cast<VertexIndex>(v);
+    if (n > point_count_) point_count_ = n;
+    if (track_) {
+        lid_ = gid_;
+        vertex_edge_ = std::move(dt.vertex_edge);
+    }
+    tri_ = std::move(dt.triangles);
+    twin_ = std::move(dt.halfedges);
+    dt = Triangulation{};
+    // Every hull halfedge u -> v gets its ghost (v, u, G); ghost_from[u] is
+    // the ghost of the hull edge leaving u, whose G -> v side meets the
+    // v -> G side of the ghost of the next hull edge.
+    const auto real_halfedges = static_cast<HalfedgeIndex>(tri_.size());
+    std::vector<TriangleIndex> ghost_from(n, kNone);
+    for (HalfedgeIndex e = 0; e < real_halfedges; ++e) {
+        if (twin_[e] != kNone) continue;
+        const VertexIndex u = tri_[e], v = tri_[next_halfedge(e)];
+        const TriangleIndex g = new_triangle(v, u, kGhost);
+        link(e, 3 * g);
+        ghost_from[u] = g;
+    }
+    for (TriangleIndex g = real_halfedges / 3; g < tri_.size() / 3; ++g) {
+        const VertexIndex v = tri_[3 * g];  // the hull edge is u -> v
+        assert(ghost_from[v] != kNone);
+        link(3 * g + 2, 3 * ghost_from[v] + 1);
+    }
+    last_ = 0;
+}
+
 InsertResult DelaunayKernel::insert(VertexIndex gv, Point2 p, HalfedgeIndex hint) {
     removed_.clear();
     PredicateCounters* pc = &counters.predicates;
@@ -406,30 +440,33 @@ void DelaunayKernel::finish(Triangulation& out) {
     TriangleIndex count = 0;
     for (TriangleIndex t = 0; t < nt; ++t)
         if (!is_ghost(t)) remap[t] = count++;
-    // Compact in place: a triangle only moves down, and remap is separate.
+    // Compact in place (a triangle only moves down, and remap is separate);
+    // on the way, vertex_edge[v] = the hull halfedge leaving v if any, else
+    // the first halfedge leaving v, and the smallest hull vertex.
+    out.vertex_edge.assign(point_count_, kNone);
+    VertexIndex hull_start = kNone;
     for (TriangleIndex t = 0; t < nt; ++t) {
         if (remap[t] == kNone) continue;
         for (int k = 0; k < 3; ++k) {
             const HalfedgeIndex e = 3 * t + k, ne = 3 * remap[t] + k;
-            tri_[ne] = gid_[tri_[e]];
+            const VertexIndex v = gid_[tri_[e]];
+            tri_[ne] = v;
             const HalfedgeIndex old = twin_[e];
-            twin_[ne] = remap[triangle_of(old)] == kNone ? kNone : 3 * remap[triangle_of(old)] + old % 3;
-
+            const TriangleIndex across = remap[triangle_of(old)];
+            const HalfedgeIndex tw = across == kNone ? kNone : 3 * across + old % 3;
+            twin_[ne] = tw;
+            if (tw == kNone) {
+                out.vertex_edge[v] = ne;
+                hull_start = std::min(hull_start, v);
+            } else if (out.vertex_edge[v] == kNone) {
+                out.vertex_edge[v] = ne;
+            }
         }
     }
     tri_.resize(3 * static_cast<std::size_t>(count));
     twin_.resize(3 * static_cast<std::size_t>(count));
     out.triangles = std::move(tri_);
     out.halfedges = std::move(twin_);
-    out.vertex_edge.assign(point_count_, kNone);
-    for (HalfedgeIndex e = 0; e < out.triangles.size(); ++e)
-        if (out.vertex_edge[out.triangles[e]] == kNone) out.vertex_edge[out.triangles[e]] = e;
-    VertexIndex hull_start = kNone;
-    for (HalfedgeIndex e = 0; e < out.triangles.size(); ++e) {
-        if (out.halfedges[e] != kNone) continue;
-        out.vertex_edge[out.triangles[e]] = e;
-        hull_start = std::min(hull_start, out.triangles[e]);
-    }
     out.hull.clear();
     if (hull_start != kNone) {
         VertexIndex v = hull_start;
