@@ -48,6 +48,13 @@ std::string to_json(const ReconstructReport& r) {
         j.key("removed").begin_object().field("outside", s.removed_outside);
         j.field("non_solid", s.removed_non_solid).field("no_t12", s.removed_no_t12);
         j.field("pinch", s.removed_pinch).end_object();
+        j.field("crossing_pairs", s.crossing_pairs);
+        j.key("merges").begin_array();
+        for (const CallMerge& m : s.merges) {
+            j.begin_object().key("calls").array(m.calls).key("lower").array(m.lower);
+            j.key("upper").array(m.upper).end_object();
+        }
+        j.end_array();
         j.field("slab_check", s.slab_check).field("seconds", s.seconds).end_object();
     }
     j.end_array();

@@ -6,6 +6,7 @@
 
 #include "cmbg/bg.hpp"
 #include "cmbg/clip.hpp"
+#include "reconstruct_crossings.hpp"
 #include "reconstruct_internal.hpp"
 
 namespace cmbg::detail {
@@ -153,6 +154,114 @@ std::vector<std::uint32_t> all_contours(const PreparedSlice* s) {
     return c;
 }
 
+// ---- the surfacing fallback: calls whose triangles cross become one call
+//
+// The seed paper builds a slab's surface M_{i,i+1} as the union of
+// independent BG calls, one per screened and depurated mapping group
+// (3.2.5, Table 2). Nothing keeps the faces of one call out of the space
+// another call fills: when two screening rules describe different
+// topologies of one spot (docs/FIDELITY.md, femur N = 40: a hole tiled by
+// rule (ii) inside a hole processed along its parent by rule (iii)), the
+// two calls' triangles cut each other and the union is no solid. The
+// paper's own remedy for contours that must be seen together is one BG
+// call over all of them (direct BG is correct for a merged group: its
+// tetrahedra fill one region without overlap). So, after a slab's calls
+// are built, calls whose triangles cross (exactly, triangles_intersect)
+// are united and rebuilt as one call, until no two calls cross; at worst
+// the slab becomes direct BG. Slabs without crossings keep their output
+// unchanged.
+
+/// One call as built: its contours, the mapping calls it stands for, its triangles.
+struct BuiltCall {
+    std::vector<std::uint32_t> lower, upper;
+    std::vector<std::uint32_t> members;  ///< indices into the mapping's calls, sorted
+    std::vector<Tri> tris;
+};
+
+/// The triangles of all built calls as one mesh (vertices deduplicated, at
+/// their slice heights) and the call of every triangle. Uses scratch's
+/// local_lower / local_upper (kNone on entry and on exit).
+TriangleMesh slab_mesh(const PreparedSlice* lo, const PreparedSlice* hi,
+                       const std::vector<BuiltCall>& built, SlabScratch& scratch,
+                       std::vector<std::uint32_t>& call_of) {
+    TriangleMesh mesh;
+    call_of.clear();
+    const std::uint32_t nlo = static_cast<std::uint32_t>(lo->conforming.sub.points.size());
+    std::vector<std::uint32_t> touched[2];
+    auto local = [&](std::uint32_t g) {
+        const bool lower = g >= lo->mesh_offset && g - lo->mesh_offset < nlo;
+        const PreparedSlice* s = lower ? lo : hi;
+        const std::uint32_t v = g - s->mesh_offset;
+        std::uint32_t& id = (lower ? scratch.local_lower : scratch.local_upper)[v];
+        if (id == kNone) {
+            id = static_cast<std::uint32_t>(mesh.vertices.size());
+            const Point2 p = s->conforming.sub.points[v];
+            mesh.vertices.push_back({p.x, p.y, s->slice->z});
+            touched[lower ? 0 : 1].push_back(v);
+        }
+        return id;
+    };
+    for (std::uint32_t c = 0; c < built.size(); ++c)
+        for (const Tri& t : built[c].tris) {
+            mesh.triangles.push_back({local(t[0]), local(t[1]), local(t[2])});
+            call_of.push_back(c);
+        }
+    for (std::uint32_t v : touched[0]) scratch.local_lower[v] = kNone;
+    for (std::uint32_t v : touched[1]) scratch.local_upper[v] = kNone;
+    return mesh;
+}
+
+/// Union-find root of call c (path halving).
+std::uint32_t find_root(std::vector<std::uint32_t>& parent, std::uint32_t c) {
+    while (parent[c] != c) c = parent[c] = parent[parent[c]];
+    return c;
+}
+
+/// Unites the classes of a and b (the smaller root wins: deterministic);
+/// whether they were apart.
+bool unite(std::vector<std::uint32_t>& parent, std::uint32_t a, std::uint32_t b) {
+    a = find_root(parent, a);
+    b = find_root(parent, b);
+    if (a == b) return false;
+    parent[std::max(a, b)] = std::min(a, b);
+    return true;
+}
+
+/// Closes the classes of built calls upwards until each class is a region
+/// of the forests: every contour of a class whose parent lies outside the
+/// class (a root of the class) has the class's smallest root depth. A root
+/// deeper than that is joined with the call owning its parent. Then the
+/// even-odd region of the class's contours (label_triangles) is the true
+/// solid (or, at odd depth, the true hole) and one orientation fits all of
+/// it, as for a mapping call (a root plus some of its children). Returns
+/// whether anything was joined.
+bool close_upwards(const PreparedSlice* lo, const PreparedSlice* hi,
+                   const std::vector<BuiltCall>& built, const std::vector<std::uint32_t> (&owner)[2],
+                   std::vector<std::uint32_t>& parent) {
+    const Forest* forest[2] = {&lo->forest, &hi->forest};
+    bool joined = false;
+    for (std::uint32_t c = 0; c < built.size(); ++c) {
+        const std::uint32_t root = find_root(parent, c);
+        if (root != c) continue;  // each class once, from its smallest call
+        std::uint32_t d0 = kNone;
+        std::vector<std::pair<int, std::uint32_t>> roots;  // (side, contour)
+        for (std::uint32_t k = c; k < built.size(); ++k) {
+            if (find_root(parent, k) != root) continue;
+            for (int side = 0; side < 2; ++side)
+                for (std::uint32_t x : side == 0 ? built[k].lower : built[k].upper) {
+                    const std::uint32_t p = forest[side]->nodes[x].parent;
+                    if (p != kNone && find_root(parent, owner[side][p]) == root) continue;
+                    roots.push_back({side, x});
+                    d0 = std::min(d0, forest[side]->nodes[x].depth);
+                }
+        }
+        for (const auto& [side, x] : roots)
+            if (forest[side]->nodes[x].depth > d0)
+                joined |= unite(parent, root, owner[side][forest[side]->nodes[x].parent]);
+    }
+    return joined;
+}
+
 }  // namespace
 
 Error run_slab(const PreparedSlice* lo, const PreparedSlice* hi, int lower_index,
@@ -166,29 +275,111 @@ Error run_slab(const PreparedSlice* lo, const PreparedSlice* hi, int lower_index
     if (options.method == Method::DirectBG) {
         const std::vector<std::uint32_t> a = all_contours(lo), b = all_contours(hi);
         if (!a.empty() || !b.empty()) surface_call(lo, hi, a, b, scratch, report, out, trace, 0);
-    } else {
-        const SliceRegions empty_regions;
-        const Forest empty_forest;
-        SliceRegions lr = lo ? lo->regions : empty_regions, ur = hi ? hi->regions : empty_regions;
-        if (!lo) lr.forest = &empty_forest;
-        if (!hi) ur.forest = &empty_forest;
-        std::vector<OverlapTrace>* asked = trace ? &trace->overlaps : nullptr;
-        auto overlap = [lo, hi, asked](std::uint32_t a, std::uint32_t b) {
-            const double v = overlap_area(lo->polygons[a], hi->polygons[b]);
-            if (asked) asked->push_back({a, b, v, {}});  // trace only
-            return v;
-        };
-        MappingOptions mo;
-        mo.threshold = options.threshold;
-        mo.lower_slice = lower_index;
-        Result<SlabMapping> m = map_slab(lr, ur, make_overlap_oracle(overlap), mo);
-        if (!m.ok()) return m.error;
-        report.mapping = std::move(m.value);
-        if (trace) trace_overlaps(lo, hi, *trace);
-        const std::vector<SurfacingCall>& calls = report.mapping.calls;
-        for (std::uint32_t c = 0; c < calls.size(); ++c)
-            surface_call(lo, hi, calls[c].lower, calls[c].upper, scratch, report, out, trace, c);
+        report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        return Error{};
     }
+    const SliceRegions empty_regions;
+    const Forest empty_forest;
+    SliceRegions lr = lo ? lo->regions : empty_regions, ur = hi ? hi->regions : empty_regions;
+    if (!lo) lr.forest = &empty_forest;
+    if (!hi) ur.forest = &empty_forest;
+    std::vector<OverlapTrace>* asked = trace ? &trace->overlaps : nullptr;
+    auto overlap = [lo, hi, asked](std::uint32_t a, std::uint32_t b) {
+        const double v = overlap_area(lo->polygons[a], hi->polygons[b]);
+        if (asked) asked->push_back({a, b, v, {}});  // trace only
+        return v;
+    };
+    MappingOptions mo;
+    mo.threshold = options.threshold;
+    mo.lower_slice = lower_index;
+    Result<SlabMapping> m = map_slab(lr, ur, make_overlap_oracle(overlap), mo);
+    if (!m.ok()) return m.error;
+    if (trace) trace_overlaps(lo, hi, *trace);
+    // The counters before any call, to rebuild from if calls are merged.
+    const SlabReport before = report;
+    const std::size_t trace_footprints = trace ? trace->footprint.size() : 0;
+    const std::uint64_t trace_tetrahedra = trace ? trace->tetrahedra : 0;
+    report.mapping = std::move(m.value);
+    const std::vector<SurfacingCall>& calls = report.mapping.calls;
+    std::vector<BuiltCall> built(calls.size());
+    for (std::uint32_t c = 0; c < calls.size(); ++c) {
+        built[c].lower = calls[c].lower;
+        built[c].upper = calls[c].upper;
+        built[c].members = {c};
+        surface_call(lo, hi, calls[c].lower, calls[c].upper, scratch, report, built[c].tris, trace, c);
+    }
+    // Virtual slabs hold caps of one slice only: regions of different calls
+    // have disjoint interiors there, nothing can cross.
+    bool merged = false;
+    if (lo && hi && built.size() >= 2) {
+        std::vector<std::uint32_t> call_of;
+        SlabReport discard;  // counters of trial builds; the final pass counts
+        for (bool first = true;; first = false) {
+            const TriangleMesh mesh = slab_mesh(lo, hi, built, scratch, call_of);
+            const CallCrossings cr =
+                find_call_crossings(mesh, call_of, static_cast<std::uint32_t>(built.size()));
+            if (first) report.crossing_pairs = cr.crossing_pairs;
+            if (cr.calls.empty()) break;
+            merged = true;
+            std::vector<std::uint32_t> owner[2] = {
+                std::vector<std::uint32_t>(lo->forest.nodes.size(), kNone),
+                std::vector<std::uint32_t>(hi->forest.nodes.size(), kNone)};
+            for (std::uint32_t c = 0; c < built.size(); ++c) {
+                for (std::uint32_t x : built[c].lower) owner[0][x] = c;
+                for (std::uint32_t x : built[c].upper) owner[1][x] = c;
+            }
+            std::vector<std::uint32_t> parent(built.size());
+            for (std::uint32_t c = 0; c < built.size(); ++c) parent[c] = c;
+            for (const auto& [a, b] : cr.calls) (void)unite(parent, a, b);
+            while (close_upwards(lo, hi, built, owner, parent)) {
+            }
+            // Classes in the order of their smallest call (the root): the
+            // output keeps the mapping's call order.
+            std::vector<BuiltCall> next;
+            std::vector<std::uint32_t> slot(built.size(), kNone), joined;
+            for (std::uint32_t c = 0; c < built.size(); ++c) {
+                const std::uint32_t r = find_root(parent, c);
+                if (slot[r] == kNone) {
+                    slot[r] = static_cast<std::uint32_t>(next.size());
+                    next.push_back(BuiltCall{});
+                    joined.push_back(0);
+                }
+                BuiltCall& into = next[slot[r]];
+                if (joined[slot[r]]++ == 0) into.tris = std::move(built[c].tris);
+                into.lower.insert(into.lower.end(), built[c].lower.begin(), built[c].lower.end());
+                into.upper.insert(into.upper.end(), built[c].upper.begin(), built[c].upper.end());
+                into.members.insert(into.members.end(), built[c].members.begin(),
+                                    built[c].members.end());
+            }
+            for (std::uint32_t k = 0; k < next.size(); ++k) {
+                if (joined[k] == 1) continue;  // as built
+                BuiltCall& b = next[k];
+                for (auto* v : {&b.lower, &b.upper, &b.members}) std::sort(v->begin(), v->end());
+                b.tris.clear();
+                surface_call(lo, hi, b.lower, b.upper, scratch, discard, b.tris, nullptr, b.members[0]);
+            }
+            built = std::move(next);
+        }
+    }
+    if (merged) {
+        // Rebuild the final calls with the report's counters and the trace,
+        // as if the mapping had made them.
+        SlabMapping mapping = std::move(report.mapping);
+        const std::uint64_t crossing = report.crossing_pairs;
+        report = before;
+        report.mapping = std::move(mapping);
+        report.crossing_pairs = crossing;
+        if (trace) {
+            trace->footprint.resize(trace_footprints);
+            trace->tetrahedra = trace_tetrahedra;
+        }
+        for (BuiltCall& b : built) {
+            b.tris.clear();
+            surface_call(lo, hi, b.lower, b.upper, scratch, report, b.tris, trace, b.members[0]);
+            if (b.members.size() > 1) report.merges.push_back({b.members, b.lower, b.upper});
+        }
+    }
+    for (const BuiltCall& b : built) out.insert(out.end(), b.tris.begin(), b.tris.end());
     report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return Error{};
 }

@@ -6,7 +6,9 @@
 // conforming subdivision with interior points); then each triangle's
 // contours must lie in one call of its slab's depurated mapping: a lateral
 // triangle in one call of the slab between its two slices, a cap triangle in
-// one call of the slab below or above on its side. Long edges are split
+// one call of the slab below or above on its side. A call is one the slab
+// built: a mapping call, or a merged call of the surfacing fallback
+// (SlabReport::merges, calls whose triangles crossed). Long edges are split
 // here, before the pipeline (which is told not to), so the subdivided points
 // are reproduced exactly. Direct BG (one call over everything) is checked
 // against the same calls as a control: it must join contours of different
@@ -105,6 +107,21 @@ bool includes(const std::vector<std::uint32_t>& sorted, const std::set<std::uint
     });
 }
 
+/// The calls slab s built as (lower, upper) contour sets: the mapping's
+/// calls, except those the surfacing fallback merged, and the merged calls.
+std::vector<std::pair<std::vector<std::uint32_t>, std::vector<std::uint32_t>>> built_calls(
+    const SlabReport& s) {
+    std::vector<bool> merged(s.mapping.calls.size(), false);
+    std::vector<std::pair<std::vector<std::uint32_t>, std::vector<std::uint32_t>>> out;
+    for (const CallMerge& m : s.merges) {
+        for (std::uint32_t c : m.calls) merged[c] = true;
+        out.push_back({m.lower, m.upper});
+    }
+    for (std::size_t c = 0; c < s.mapping.calls.size(); ++c)
+        if (!merged[c]) out.push_back({s.mapping.calls[c].lower, s.mapping.calls[c].upper});
+    return out;
+}
+
 struct Tally {
     std::size_t lateral = 0, caps = 0, violations = 0, calls = 0;
 };
@@ -134,12 +151,12 @@ Tally tally(const Stack& st, const TriangleMesh& mesh, const ReconstructReport& 
         bool ok = false;
         if (!upper.empty()) {
             ++t.lateral;
-            for (const SurfacingCall& c : slabs[lo + 1].mapping.calls)
-                ok |= includes(c.lower, lower) && includes(c.upper, upper);
+            for (const auto& c : built_calls(slabs[lo + 1]))
+                ok |= includes(c.first, lower) && includes(c.second, upper);
         } else {
             ++t.caps;
-            for (const SurfacingCall& c : slabs[lo].mapping.calls) ok |= includes(c.upper, lower);
-            for (const SurfacingCall& c : slabs[lo + 1].mapping.calls) ok |= includes(c.lower, lower);
+            for (const auto& c : built_calls(slabs[lo])) ok |= includes(c.second, lower);
+            for (const auto& c : built_calls(slabs[lo + 1])) ok |= includes(c.first, lower);
         }
         t.violations += ok ? 0 : 1;
     }

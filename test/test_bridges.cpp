@@ -40,6 +40,8 @@ struct Counts {
     std::uint64_t bridges = 0;
     bool valid = false;
     std::size_t components = 0;
+    std::uint64_t crossing_pairs = 0;  ///< between calls as the mapping made them
+    std::size_t merges = 0;            ///< calls the surfacing fallback built from crossing ones
 };
 
 Counts run(const RectSlice& lo, const RectSlice& up, Method method, double max_edge_fraction) {
@@ -51,7 +53,11 @@ Counts run(const RectSlice& lo, const RectSlice& up, Method method, double max_e
     const Result<Reconstruction> r = reconstruct(st, o);
     REQUIRE_MESSAGE(r.ok(), r.error.to_string());
     Counts c;
-    for (const SlabReport& s : r.value.report.slabs) c.bridges += s.bridges;
+    for (const SlabReport& s : r.value.report.slabs) {
+        c.bridges += s.bridges;
+        c.crossing_pairs += s.crossing_pairs;
+        c.merges += s.merges.size();
+    }
     c.valid = r.value.report.mesh.is_valid_solid();
     c.components = r.value.report.mesh.components.size();
     return c;
@@ -92,11 +98,17 @@ TEST_CASE("bridges: direct BG against contour-map-BG on the paper's Examples A, 
 TEST_CASE("bridges: with only the rectangles' corners, separate calls' surfaces cross (regression)") {
     // Without resampling the long edges, the 1-handle call of Example B,
     // BG({A}, {1, 2}), spans the U's bay with faces that cut through the
-    // column C -> 3 of another call; the B-Rep check must see it.
+    // column C -> 3 of another call. The surfacing fallback sees the
+    // crossing and builds the crossing calls as one call (run_slab); before
+    // it (main 6f0c1f9) the B-Rep check found the crossing in the output.
     const Counts raw = run(example_b_lower(), example_b_upper(), Method::ContourMapBG, 0.0);
-    CHECK_FALSE(raw.valid);
+    CHECK(raw.crossing_pairs > 0);
+    CHECK(raw.merges >= 1);
+    CHECK(raw.valid);
     const Counts fine = run(example_b_lower(), example_b_upper(), Method::ContourMapBG,
                             ReconstructOptions{}.max_edge_fraction);
+    CHECK(fine.crossing_pairs == 0);
+    CHECK(fine.merges == 0);
     CHECK(fine.valid);
 }
 

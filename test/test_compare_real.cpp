@@ -15,6 +15,7 @@
 #include "cmbg/io.hpp"
 #include "cmbg/mesh_io.hpp"
 #include "cmbg/reconstruct.hpp"
+#include "cmbg/slice.hpp"
 
 using namespace cmbg;
 
@@ -48,6 +49,34 @@ Fidelity run(const std::string& mesh, const std::string& stack, Method method,
     const Result<ComparisonReport> c = compare(r.value.mesh, truth.value, mid.value, co);
     REQUIRE_MESSAGE(c.ok(), c.error.to_string());
     CHECK(check(c.value) == "");
+    Fidelity f;
+    f.report = c.value;
+    f.valid_solid = r.value.report.mesh.is_valid_solid();
+    return f;
+}
+
+/// Slices fixtures/real/<mesh>.off at N planes (and the N - 1 mid-planes),
+/// reconstructs and compares, as bench_fidelity does: for densities whose
+/// stacks are not committed.
+Fidelity run_sliced(const std::string& mesh, int n, Method method) {
+    const Result<TriangleMesh> truth = read_mesh_file("fixtures/real/" + mesh + ".off");
+    REQUIRE_MESSAGE(truth.ok(), truth.error.to_string());
+    SliceOptions so;
+    so.count = n;
+    const Result<Stack> s = slice_mesh(truth.value, so);
+    so.mid = true;
+    const Result<Stack> mid = slice_mesh(truth.value, so);
+    REQUIRE_MESSAGE(s.ok(), s.error.to_string());
+    REQUIRE_MESSAGE(mid.ok(), mid.error.to_string());
+    ReconstructOptions ro;
+    ro.threads = 1;
+    ro.method = method;
+    const Result<Reconstruction> r = reconstruct(s.value, ro);
+    REQUIRE_MESSAGE(r.ok(), r.error.to_string());
+    CompareOptions co;
+    co.samples = kTestSamples;
+    const Result<ComparisonReport> c = compare(r.value.mesh, truth.value, mid.value, co);
+    REQUIRE_MESSAGE(c.ok(), c.error.to_string());
     Fidelity f;
     f.report = c.value;
     f.valid_solid = r.value.report.mesh.is_valid_solid();
@@ -120,6 +149,50 @@ TEST_CASE("real: femur at N = 20, cmbg gives a valid solid close to the bone") {
     CHECK(r.volume_ratio < 1.0);
     MESSAGE(line("femur N=20 cmbg", r));
     MESSAGE(line("femur N=20 direct BG", run("femur", "femur_z20", Method::DirectBG).report));
+}
+
+TEST_CASE("real: femur at N = 40, crossing calls are merged and the result is a valid solid") {
+    // docs/FIDELITY.md section 2: in slab 6 a hole tiled by rule (ii) and a
+    // hole processed along its parent by rule (iii) are the same spot; their
+    // calls crossed in 12 pairs on main 6f0c1f9 (8 components). Measured now
+    // (bench_fidelity --table): valid solid, genus 1 (truth 2), 5
+    // components, 28/39 planes, mean IoU 0.9687, Hausdorff/diag 0.0389,
+    // volume ratio 0.9646; one merged call.
+    const Fidelity f = run_sliced("femur", 40, Method::ContourMapBG);
+    const ComparisonReport& r = f.report;
+    CHECK(f.valid_solid);
+    CHECK(r.recon.valid_solid);
+    CHECK(r.recon.self_intersecting_pairs == 0);
+    CHECK(r.recon.closed_manifold);
+    CHECK(r.truth.genus == 2);
+    CHECK(r.recon.genus >= 1);             // one of the two tunnels kept
+    CHECK(r.recon.genus <= r.truth.genus); // no handle the bone does not have
+    CHECK(r.recon.components < 8);         // the hole pieces of the crossing spot are gone
+    CHECK(r.topology_matches >= 27);
+    CHECK(r.mean_iou > 0.96);
+    CHECK(r.hausdorff < 0.045);
+    CHECK(r.volume_ratio > 0.955);
+    CHECK(r.volume_ratio < 1.0);
+    MESSAGE(line("femur N=40 cmbg", r));
+}
+
+TEST_CASE("real: femur at N = 100, a valid solid") {
+    // On main 6f0c1f9: 10 self-intersecting pairs (slab 6, the same kind of
+    // spot as at N = 40). Measured now: valid solid, genus 1, 24 components
+    // (tiny closed cavities near the ends, |volume| < 1e-6), 75/99 planes,
+    // mean IoU 0.9793, Hausdorff/diag 0.0138, volume ratio 0.9955.
+    const Fidelity f = run_sliced("femur", 100, Method::ContourMapBG);
+    const ComparisonReport& r = f.report;
+    CHECK(f.valid_solid);
+    CHECK(r.recon.self_intersecting_pairs == 0);
+    CHECK(r.recon.genus >= 1);
+    CHECK(r.recon.genus <= r.truth.genus);
+    CHECK(r.topology_matches >= 72);
+    CHECK(r.mean_iou > 0.97);
+    CHECK(r.hausdorff < 0.02);
+    CHECK(r.volume_ratio > 0.985);
+    CHECK(r.volume_ratio < 1.005);
+    MESSAGE(line("femur N=100 cmbg", r));
 }
 
 TEST_CASE("real: anchor at N = 40 with threshold 0.1 gets genus 4 in one piece") {

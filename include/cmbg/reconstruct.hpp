@@ -73,6 +73,16 @@ struct ReconstructOptions {
     ReconstructTrace* trace = nullptr;
 };
 
+/// One call of the surfacing fallback (run_slab): mapping calls whose
+/// triangles crossed, rebuilt as one BG call over the union of their
+/// contours (closed upwards so that the union is a region of the forests:
+/// see reconstruct_slab.cpp).
+struct CallMerge {
+    std::vector<std::uint32_t> calls;  ///< indices into SlabReport::mapping.calls, sorted, >= 2
+    std::vector<std::uint32_t> lower;  ///< contours of the merged call on slice lower (sorted)
+    std::vector<std::uint32_t> upper;  ///< and on slice lower + 1
+};
+
 /// What happened in one slab (between slice lower and lower + 1; lower = -1
 /// is the virtual slab below the first slice, lower = n - 1 the one above the last).
 struct SlabReport {
@@ -89,6 +99,12 @@ struct SlabReport {
     /// regions do not overlap in projection (the paper's over-stretched
     /// connections; the seed's claim is that mapping groups avoid them).
     std::uint64_t bridges = 0;
+    /// Triangle pairs of different mapping calls that crossed as the
+    /// mapping built them (before the fallback); 0 in almost every slab.
+    std::uint64_t crossing_pairs = 0;
+    /// The merged calls the fallback built instead (empty: every call as
+    /// the mapping made it). Counters above count the calls actually built.
+    std::vector<CallMerge> merges;
     std::string slab_check;          ///< first violation of a call's slab check, "" if none
     double seconds = 0.0;
 };

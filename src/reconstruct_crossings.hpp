@@ -1,0 +1,39 @@
+// reconstruct_crossings.hpp — which surfacing calls of one slab cross each
+// other (reconstruct_crossings.cpp; not installed). Used by run_slab's
+// fallback (reconstruct_slab.cpp): the seed paper builds a slab's surface
+// as independent BG calls, one per screened mapping group, and nothing in
+// the method keeps the faces of one call out of another's.
+#pragma once
+
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "cmbg/brep.hpp"
+
+namespace cmbg::detail {
+
+/// What find_call_crossings found.
+struct CallCrossings {
+    /// Pairs of calls (a < b) with at least one pair of crossing triangles, sorted.
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> calls;
+    std::uint64_t tested_pairs = 0;    ///< triangle pairs of different calls given the exact test
+    std::uint64_t crossing_pairs = 0;  ///< of those, the ones that intersect
+};
+
+/// The pairs of calls of one slab whose triangles intersect beyond shared
+/// corners and edges (triangles_intersect, exact). mesh holds the slab's
+/// triangles, call_of[t] the call of triangle t (< call_count). Two
+/// triangles with the same vertices in opposite orders are not counted: the
+/// assembly cancels such pairs (a region capped from both sides). Only
+/// triangles of different calls are paired, and only those inside the box
+/// of the other call: boxes of calls first, then boxes of triangles against
+/// overlapping call boxes, then boxes of triangles of two calls against
+/// each other (sweeps, candidate_pairs). O((n + k) log n) for n triangles
+/// and k box-overlapping pairs; nothing beyond the call boxes when no two
+/// calls' boxes overlap.
+[[nodiscard]] CallCrossings find_call_crossings(const TriangleMesh& mesh,
+                                                const std::vector<std::uint32_t>& call_of,
+                                                std::uint32_t call_count);
+
+}  // namespace cmbg::detail
