@@ -1,6 +1,8 @@
 // reconstruct_slab.cpp — one slab of the pipeline: its surfacing calls
 // (mapping groups or the direct baseline) and, for each, BG or a cap,
-// producing mesh triangles with global vertex ids.
+// producing mesh triangles with global vertex ids; then the surfacing
+// fallback: calls whose triangles cross are rebuilt as one BG call (see
+// the section above run_slab, and docs/FIDELITY.md).
 #include <algorithm>
 #include <chrono>
 

@@ -140,6 +140,10 @@ TEST_CASE("nested holes: the (ii) and (iii) calls of one slab cross and are merg
     CHECK(mesh.self_intersections.intersecting_pairs == 0);
     CHECK(mesh.components.size() == 1);
     CHECK(mesh.components[0].genus == 0);
+    // The JSON report names the merge.
+    const std::string json = to_json(rep);
+    CHECK(json.find("\"merges\":[{\"calls\":[0,1],\"lower\":[0,1],\"upper\":[0,1]}]") !=
+          std::string::npos);
     // Same bytes on two threads (the fallback runs inside each slab).
     o.threads = 2;
     const Result<Reconstruction> r2 = reconstruct(nested_hole_stack(), o);

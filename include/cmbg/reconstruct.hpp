@@ -6,6 +6,7 @@
 //        mapping groups (b) + post-processing (c)   [--method cmbg]
 //        or one call over all contours               [--method bg, the baseline]
 //        for each surfacing call: BG(G_i, G_{i+1}) or a cap (d)
+//        calls whose triangles cross: rebuilt as one BG call (the fallback)
 //   assemble, cancel coincident opposite caps, repair pinches, check (e)
 //
 // End caps come from two virtual empty slices below the first and above the
