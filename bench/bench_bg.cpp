@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "../test/test_bg_util.hpp"
 #include "bench_util.hpp"
 #include "cmbg/bg.hpp"
 #include "cmbg/delaunay.hpp"
@@ -18,13 +19,7 @@ using namespace cmbg;
 namespace {
 
 SliceTriangulation as_slice(const std::vector<Point2>& p, const Triangulation& dt) {
-    SliceTriangulation t;
-    t.points = p;
-    for (std::uint32_t i = 0; i < p.size(); ++i) t.rank.push_back(i);
-    t.triangles = dt.triangles;
-    t.halfedges = dt.halfedges;
-    t.inside.assign(dt.triangle_count(), 1);
-    return t;
+    return bgtest::as_slice(p, dt, 1);
 }
 
 std::string ratio_note(double t, double t_dt) {

@@ -26,16 +26,7 @@ namespace {
 
 using Quad = std::array<std::uint32_t, 4>;
 
-SliceTriangulation slice(const std::vector<Point2>& p) {
-    const Triangulation dt = triangulate(p);
-    SliceTriangulation t;
-    t.points = p;
-    for (std::uint32_t i = 0; i < p.size(); ++i) t.rank.push_back(i);
-    t.triangles = dt.triangles;
-    t.halfedges = dt.halfedges;
-    t.inside.assign(dt.triangle_count(), 1);
-    return t;
-}
+SliceTriangulation slice(const std::vector<Point2>& p) { return bgtest::as_slice(p, 1); }
 
 std::set<Quad> quads(const SlabTetrahedra& s) {
     std::set<Quad> out;

@@ -12,6 +12,7 @@
 
 #include "../src/bg_internal.hpp"
 #include "cmbg/delaunay.hpp"
+#include "test_bg_util.hpp"
 #include "test_rng.hpp"
 
 using namespace cmbg;
@@ -296,16 +297,7 @@ void eliminate_reference(const SliceTriangulation& lower, const SliceTriangulati
 
 }  // namespace oracle
 
-SliceTriangulation as_slice(const std::vector<Point2>& p) {
-    const Triangulation dt = triangulate(p);
-    SliceTriangulation t;
-    t.points = p;
-    for (std::uint32_t i = 0; i < p.size(); ++i) t.rank.push_back(i);
-    t.triangles = dt.triangles;
-    t.halfedges = dt.halfedges;
-    t.inside.assign(dt.triangle_count(), 0);
-    return t;
-}
+SliceTriangulation as_slice(const std::vector<Point2>& p) { return bgtest::as_slice(p, 0); }
 
 /// Labels triangles inside when their centroid lies in an odd number of
 /// the disks (centre, radius).

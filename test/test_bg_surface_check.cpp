@@ -12,6 +12,7 @@
 
 #include "cmbg/bg.hpp"
 #include "cmbg/delaunay.hpp"
+#include "test_bg_util.hpp"
 #include "test_rng.hpp"
 
 using namespace cmbg;
@@ -88,11 +89,8 @@ SliceTriangulation disk_slice(testrng::SplitMix64& rng, int n) {
     std::vector<Point2> p(n);
     for (Point2& v : p) v = {rng.uniform(), rng.uniform()};
     const Triangulation dt = triangulate(p);
-    SliceTriangulation t;
-    t.points = p;
-    for (std::uint32_t i = 0; i < p.size(); ++i) t.rank.push_back(i);
-    t.triangles = dt.triangles;
-    t.halfedges = dt.halfedges;
+    SliceTriangulation t = bgtest::as_slice(p, dt, 0);
+    t.inside.clear();
     const double cx = rng.uniform(0.3, 0.7), cy = rng.uniform(0.3, 0.7), r = rng.uniform(0.15, 0.4);
     for (std::size_t k = 0; k < dt.triangle_count(); ++k) {
         double gx = 0, gy = 0;

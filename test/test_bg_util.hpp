@@ -2,7 +2,8 @@
 // 2D Delaunay triangulation of a small point set, built independently of the
 // delaunay module (every counter-clockwise triple with no point inside its
 // circle under incircle_sos, rank = index), as a SliceTriangulation with all
-// triangles inside.
+// triangles inside; and the same structure around the delaunay module's
+// triangulation, for the tests (and bench_bg) that need larger slices.
 #pragma once
 
 #include <cstdint>
@@ -11,8 +12,27 @@
 #include <vector>
 
 #include "cmbg/bg.hpp"
+#include "cmbg/delaunay.hpp"
 
 namespace bgtest {
+
+/// The points' Delaunay triangulation dt as a SliceTriangulation (rank =
+/// index), every triangle labelled `inside` (1 or 0).
+inline cmbg::SliceTriangulation as_slice(const std::vector<cmbg::Point2>& p,
+                                         const cmbg::Triangulation& dt, std::uint8_t inside) {
+    cmbg::SliceTriangulation t;
+    t.points = p;
+    for (std::uint32_t i = 0; i < p.size(); ++i) t.rank.push_back(i);
+    t.triangles = dt.triangles;
+    t.halfedges = dt.halfedges;
+    t.inside.assign(dt.triangle_count(), inside);
+    return t;
+}
+
+/// as_slice of triangulate(p).
+inline cmbg::SliceTriangulation as_slice(const std::vector<cmbg::Point2>& p, std::uint8_t inside) {
+    return as_slice(p, cmbg::triangulate(p), inside);
+}
 
 /// O(n^4): for tests on a few dozen points.
 inline cmbg::SliceTriangulation brute_dt(const std::vector<cmbg::Point2>& pts) {
