@@ -34,11 +34,12 @@
 //
 // Complexity: building, check() and repair_pinches() are O(n) counting sorts
 // by vertex plus sorts inside each vertex's star (O(n log n) at worst);
-// the self-intersection test sorts (grid cell, triangle) entries of a hashed
-// uniform grid whose cell is the mean triangle extent: O(n log n) for meshes
-// of evenly sized triangles; memory stays O(n) (the cell grows until the
-// entries fit 16 per triangle), and time degrades only where many triangles
-// crowd one cell (e.g. huge triangles next to tiny ones).
+// the self-intersection test radix-sorts (grid cell, triangle) entries of a
+// uniform grid with dense cell keys, whose cell is twice the mean triangle
+// extent: O(n) per pass (key bits / 11 passes) plus the pair tests in each
+// cell, O(n) for meshes of evenly sized triangles; memory stays O(n) (the
+// cell grows until the entries fit 16 per triangle), and time degrades only
+// where many triangles crowd one cell (e.g. huge triangles next to tiny ones).
 #pragma once
 
 #include <array>
