@@ -64,17 +64,17 @@ struct EdgeRows {
         head.resize(heads.size());
         std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
         for (std::size_t i = 0; i < tails.size(); ++i) head[fill[tails[i]]++] = heads[i];
-        // Rows are a few entries (vertex degrees): insertion sort.
+        // Rows are vertex degrees: a few entries mostly, but a vertex of a
+        // small contour facing a large one has a degree near the large
+        // one's size, so each row is sorted (O(d log d)), never
+        // insertion-sorted (O(d^2)).
         for (std::uint32_t v = 0; v < n; ++v)
-            for (std::uint32_t i = start[v] + 1; i < start[v + 1]; ++i)
-                for (std::uint32_t j = i; j > start[v] && head[j - 1] > head[j]; --j)
-                    std::swap(head[j - 1], head[j]);
+            std::sort(head.begin() + start[v], head.begin() + start[v + 1]);
     }
-    /// How often a -> b occurs.
+    /// How often a -> b occurs (binary search in a's sorted row).
     int count(std::uint32_t a, std::uint32_t b) const {
-        int k = 0;
-        for (std::uint32_t i = start[a]; i < start[a + 1]; ++i) k += head[i] == b ? 1 : 0;
-        return k;
+        const auto r = std::equal_range(head.begin() + start[a], head.begin() + start[a + 1], b);
+        return static_cast<int>(r.second - r.first);
     }
 };
 
@@ -82,9 +82,9 @@ struct EdgeRows {
 
 std::string check_slab_surface(const SliceTriangulation& lower, const SliceTriangulation& upper,
                                const SlabSurface& surface) {
-    // Directed edges in rows per tail vertex: O(n) instead of a sort and
-    // binary searches (this check runs on the BG calls of the pipeline
-    // until one fails). Edges are examined in the order of their keys
+    // Directed edges in rows per tail vertex, each row sorted: O(n log d)
+    // for vertex degrees d, cheaper than one sort of all edges (this check
+    // runs on the BG calls of the pipeline until one fails). Edges are examined in the order of their keys
     // (tail << 32 | head), so the first violation reported is the same.
     const std::uint32_t nlo = static_cast<std::uint32_t>(lower.points.size());
     const std::uint32_t nv = nlo + static_cast<std::uint32_t>(upper.points.size());

@@ -216,11 +216,12 @@ private:
     }
     /// Is e inside the sphere through a, b, c, d (positively oriented)?
     /// pattern: bit i set iff the i-th argument is a lower vertex (the
-    /// callers know it from the face; a wrong one would give wrong
-    /// tetrahedra, which test_bg_builder's comparison with the reference
-    /// builder would show — no assert: it would cost what it saves).
+    /// callers know it from the face; a wrong one would make the filter
+    /// decide a wrong sign, so it is asserted: five comparisons).
     bool inside(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d,
                 std::uint32_t e, unsigned pattern) {
+        assert(pattern == ((lower(a) ? 1u : 0u) | (lower(b) ? 2u : 0u) | (lower(c) ? 4u : 0u) |
+                           (lower(d) ? 8u : 0u) | (lower(e) ? 16u : 0u)));
         return detail::lifted_insphere_sos(p_[a], p_[b], p_[c], p_[d], p_[e], rank_[a], rank_[b],
                                            rank_[c], rank_[d], rank_[e], pattern,
                                            &out_.counters) == Sign::Positive;

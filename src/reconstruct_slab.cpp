@@ -4,6 +4,7 @@
 // fallback: calls whose triangles cross are rebuilt as one BG call (see
 // the section above run_slab, and docs/FIDELITY.md).
 #include <algorithm>
+#include <cassert>
 #include <chrono>
 
 #include "cmbg/bg.hpp"
@@ -252,14 +253,18 @@ bool close_upwards(const PreparedSlice* lo, const PreparedSlice* hi,
             for (int side = 0; side < 2; ++side)
                 for (std::uint32_t x : side == 0 ? built[k].lower : built[k].upper) {
                     const std::uint32_t p = forest[side]->nodes[x].parent;
+                    // Mapping invariant: every contour is in exactly one call.
+                    assert(p == kNone || owner[side][p] != kNone);
                     if (p != kNone && find_root(parent, owner[side][p]) == root) continue;
                     roots.push_back({side, x});
                     d0 = std::min(d0, forest[side]->nodes[x].depth);
                 }
         }
         for (const auto& [side, x] : roots)
-            if (forest[side]->nodes[x].depth > d0)
+            if (forest[side]->nodes[x].depth > d0) {
+                assert(owner[side][forest[side]->nodes[x].parent] != kNone);
                 joined |= unite(parent, root, owner[side][forest[side]->nodes[x].parent]);
+            }
     }
     return joined;
 }
