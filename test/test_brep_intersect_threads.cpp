@@ -10,6 +10,7 @@
 #include "../src/brep_internal.hpp"
 #include "cmbg/brep.hpp"
 #include "test_rng.hpp"
+#include "test_selfx_util.hpp"
 
 using namespace cmbg;
 
@@ -54,15 +55,7 @@ TriangleMesh sphere(std::uint32_t rings, std::uint32_t sectors) {
 }
 
 void same_report(const TriangleMesh& m) {
-    const SelfIntersectionReport one = find_self_intersections(m);
-    for (const unsigned t : {1u, 2u, 3u, 5u}) {
-        CAPTURE(t);
-        const SelfIntersectionReport r = detail::find_self_intersections(m, t);
-        CHECK(r.computed);
-        CHECK(r.candidate_pairs == one.candidate_pairs);
-        CHECK(r.intersecting_pairs == one.intersecting_pairs);
-        CHECK(r.first_pairs == one.first_pairs);
-    }
+    selfxtest::check_report_at_threads(m, find_self_intersections(m));
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 #include "oracle/brep_intersect_reference.hpp"
 #include "cmbg/brep.hpp"
 #include "test_rng.hpp"
+#include "test_selfx_util.hpp"
 
 using namespace cmbg;
 
@@ -58,15 +59,7 @@ TriangleMesh lattice_soup(Rng& rng, int triangles, int range, int z_range, int c
 
 /// The fast report equals the reference at several thread counts.
 void same_as_reference(const TriangleMesh& m) {
-    const SelfIntersectionReport ref = detail::find_self_intersections_reference(m);
-    for (const unsigned threads : {1u, 2u, 3u, 5u}) {
-        CAPTURE(threads);
-        const SelfIntersectionReport r = detail::find_self_intersections(m, threads);
-        CHECK(r.computed);
-        CHECK(r.candidate_pairs == ref.candidate_pairs);
-        CHECK(r.intersecting_pairs == ref.intersecting_pairs);
-        CHECK(r.first_pairs == ref.first_pairs);
-    }
+    selfxtest::check_report_at_threads(m, detail::find_self_intersections_reference(m));
 }
 
 }  // namespace
