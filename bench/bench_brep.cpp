@@ -1,12 +1,18 @@
 // bench_brep.cpp — cost of the B-Rep stage on torus meshes of 10^4 .. 10^6
 // triangles: check() without and with the self-intersection test, the
-// self-intersection test alone, repair_pinches on a clean mesh, and a binary
-// PLY / STL write + read. Growth exponents between consecutive sizes should
-// stay near 1 (the stage is O(n log n)).
+// self-intersection test alone (time, and its buffers' bytes per triangle
+// at their largest), repair_pinches on a clean mesh, and a binary PLY / STL
+// write + read. Growth exponents between consecutive sizes should stay near
+// 1 (the stage is O(n log n)). With mesh file arguments (e.g. a
+// reconstruction written by CMBG_BENCH_WRITE=... bench_reconstruct --run
+// syn1 1), only the self-intersection rows for those meshes, at 1 and 2
+// threads.
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
+#include "../src/brep_internal.hpp"
 #include "bench_util.hpp"
 #include "cmbg/brep.hpp"
 #include "cmbg/mesh_io.hpp"
@@ -32,6 +38,30 @@ cmbg::TriangleMesh torus(std::uint32_t n, std::uint32_t m) {
     return t;
 }
 
+/// Rows of the self-intersection test on `mesh` (case `what`) at 1 and 2
+/// threads: seconds, and the test's own buffers at their largest, in bytes
+/// per triangle (the mesh itself not counted). False if the mesh is not clean.
+bool self_intersection_rows(const std::string& what, const cmbg::TriangleMesh& mesh) {
+    const double n = static_cast<double>(mesh.triangles.size());
+    bool ok = true;
+    for (const unsigned threads : {1u, 2u}) {
+        cmbg::detail::SelfIntersectionStats st;
+        const double t = bench::best_time([&] {
+            const cmbg::SelfIntersectionReport r = cmbg::detail::find_self_intersections(mesh, threads, cmbg::detail::kSelfIntersectionBandEntries, &st);
+            ok = ok && r.intersecting_pairs == 0;
+        });
+        const std::string th = threads == 1 ? ", 1 thread" : ", 2 threads";
+        bench::row("brep", what + ": self-intersection" + th, n, "seconds", t);
+        char note[160];
+        std::snprintf(note, sizeof note, "%zu bands on axis %d, %.2f entries/triangle, largest band %zu entries, lists %.1f B/triangle",
+                      st.bands, st.band_axis, static_cast<double>(st.entries) / n, st.peak_entries,
+                      static_cast<double>(st.list_bytes) / n);
+        bench::row("brep", what + ": self-intersection" + th, n, "buffer bytes/triangle",
+                   static_cast<double>(st.peak_bytes) / n, note);
+    }
+    return ok;
+}
+
 struct Series {
     std::string what;
     std::vector<double> n, t;
@@ -39,7 +69,18 @@ struct Series {
 
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
+    if (argc > 1) {
+        for (int i = 1; i < argc; ++i) {
+            const cmbg::Result<cmbg::TriangleMesh> m = cmbg::read_mesh_file(argv[i]);
+            if (!m.ok() || !self_intersection_rows(argv[i], m.value)) {
+                bench::row("brep", std::string(argv[i]) + ": RESULT CHECK FAILED", 0, "ok", 0.0,
+                           m.ok() ? "not clean" : m.error.message);
+                return 1;
+            }
+        }
+        return 0;
+    }
     // (n, m) with 2 n m = 10^4, 10^5, 10^6 triangles (m = n / 2).
     const std::uint32_t sizes[][2] = {{100, 50}, {317, 158}, {1000, 500}};
     Series s_check{"check (no self-intersection)", {}, {}};
@@ -69,6 +110,7 @@ int main() {
             }));
         bench::row("brep", "torus: self-intersection", n, "candidate pairs per triangle",
                    static_cast<double>(candidates) / n);
+        if (!self_intersection_rows("torus", mesh)) ok = false;
         add(s_rep, bench::best_time([&] {
                 cmbg::TriangleMesh copy = mesh;
                 ok = ok && cmbg::repair_pinches(copy).total() == 0;

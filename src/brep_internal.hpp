@@ -148,6 +148,31 @@ inline void corners_by_vertex(const HalfedgeMesh& hm, std::vector<std::uint32_t>
 [[nodiscard]] SelfIntersectionReport find_self_intersections(const TriangleMesh& mesh,
                                                              unsigned threads);
 
+/// What one run of the self-intersection test held (for the bench and the tests).
+struct SelfIntersectionStats {
+    std::size_t bands = 0;         ///< bands of cell layers
+    int band_axis = -1;            ///< the banded axis (0 = x, 1 = y, 2 = z), -1 if no grid was made
+    std::size_t entries = 0;       ///< (cell, triangle) entries over all bands
+    std::size_t peak_entries = 0;  ///< entries of the largest band
+    std::size_t peak_bytes = 0;    ///< the test's own buffers at their largest (capacities)
+    std::size_t list_bytes = 0;    ///< of which the per-triangle band lists
+};
+
+/// Grid entries per band of the self-intersection test (a band closes
+/// before the layer that would pass this): 2^18 entries hold about 10 MB of
+/// buffers, a small part of any mesh worth banding, and leave enough work
+/// per band to keep threads busy.
+inline constexpr std::size_t kSelfIntersectionBandEntries = std::size_t{1} << 18;
+
+/// find_self_intersections on up to `threads` threads with bands of about
+/// `band_entries` grid entries (the two-argument form uses
+/// kSelfIntersectionBandEntries; tests use tiny bands to put pairs at band
+/// edges), filling *stats when given. The report does not depend on the
+/// band size.
+[[nodiscard]] SelfIntersectionReport find_self_intersections(const TriangleMesh& mesh, unsigned threads,
+                                                             std::size_t band_entries,
+                                                             SelfIntersectionStats* stats);
+
 /// The exact pair test on corner positions (brep_intersect_pair.cpp): what
 /// triangles_intersect (brep.hpp) answers, for corners already loaded.
 [[nodiscard]] bool corners_intersect(const Point3 (&t)[3], const Point3 (&u)[3]);
