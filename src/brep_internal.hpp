@@ -156,6 +156,7 @@ struct SelfIntersectionStats {
     std::size_t peak_entries = 0;  ///< entries of the largest band
     std::size_t peak_bytes = 0;    ///< the test's own buffers at their largest (capacities)
     std::size_t list_bytes = 0;    ///< of which the per-triangle band lists
+    bool wide_entries = false;     ///< keys too long to pack with the triangle in 64 bits
 };
 
 /// Grid entries per band of the self-intersection test (a band closes

@@ -36,6 +36,7 @@
 //
 // Pair test: brep_intersect_pair.cpp (exact, orient3d / orient2d).
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 
 #include "brep_internal.hpp"
@@ -85,6 +86,9 @@ struct CellBox {
     std::int32_t lo[3], hi[3];
 };
 
+/// Coordinate `axis` of p (0 = x, 1 = y, 2 = z).
+double coord(const Point3& p, int axis) { return axis == 0 ? p.x : (axis == 1 ? p.y : p.z); }
+
 /// The box of triangle t (whose indices are valid).
 Box3 box_of(const TriangleMesh& mesh, std::uint32_t t) {
     const Point3& p = mesh.vertices[mesh.triangles[t][0]];
@@ -101,9 +105,11 @@ struct Grid {
     std::int64_t n[3] = {1, 1, 1};  ///< cells spanned per axis
     int band = 2, a = 0, b = 1;     ///< the banded axis and the other two
 
-    /// Cell index of coordinate x along axis `axis` (clamped).
+    /// Cell index of coordinate x along axis `axis`: floor((x - origin) /
+    /// cell), clamped to [0, kCellsPerAxis - 1] (NaN to 0); the cast
+    /// truncates, which is floor on the non-negative values it sees.
     std::int32_t cell(double x, int axis) const {
-        const double c = std::floor((x - origin[axis]) * inv_cell);
+        const double c = (x - origin[axis]) * inv_cell;
         if (!(c >= 0.0)) return 0;
         return c >= static_cast<double>(kCellsPerAxis - 1) ? static_cast<std::int32_t>(kCellsPerAxis - 1)
                                                            : static_cast<std::int32_t>(c);
@@ -135,16 +141,48 @@ void merge_report(SelfIntersectionReport& rep, const SelfIntersectionReport& par
     if (rep.first_pairs.size() >= kPairBuffer) trim_pairs(rep.first_pairs);
 }
 
-/// One grid entry: a band cell key and a band triangle (local index) in it.
-struct Entry {
+/// One wide grid entry: a band cell key and a band triangle (local index) in it.
+struct WideEntry {
     std::uint64_t key;
     std::uint32_t tri;
 };
 
-/// Sorts v by key, stably (LSD radix on the low `bits` bits, which hold
-/// every key), with up to `threads` threads: per-range histograms, one
-/// prefix sum over (digit, range), per-range scatters. tmp is scratch.
-void radix_sort(std::vector<Entry>& v, std::vector<Entry>& tmp, int bits, unsigned threads) {
+/// Entries packed in one word: the key above `shift` bits of local
+/// triangle index (when both fit 64 bits, as they do unless the band spans
+/// a huge sparse grid), so the word order is (cell, triangle) order.
+struct Packed {
+    using Entry = std::uint64_t;
+    int shift = 0;
+    std::uint64_t mask = 0;  ///< (1 << shift) - 1
+
+    explicit Packed(int tri_bits) : shift(tri_bits), mask((std::uint64_t{1} << tri_bits) - 1) {}
+    Entry make(std::uint64_t key, std::uint32_t tri) const { return key << shift | tri; }
+    std::uint64_t key(Entry e) const { return e >> shift; }
+    std::uint32_t tri(Entry e) const { return static_cast<std::uint32_t>(e & mask); }
+};
+
+/// Wide entries: the key and the local triangle index side by side.
+struct Wide {
+    using Entry = WideEntry;
+    Entry make(std::uint64_t key, std::uint32_t tri) const { return {key, tri}; }
+    std::uint64_t key(const Entry& e) const { return e.key; }
+    std::uint32_t tri(const Entry& e) const { return e.tri; }
+};
+
+/// Bits needed to number values 0 .. count - 1.
+int bits_for(std::uint64_t count) {
+    int bits = 0;
+    while (bits < 64 && (count - 1) >> bits) ++bits;
+    return bits;
+}
+
+/// Sorts v by key (codec.key), stably (LSD radix on the low `bits` bits of
+/// the key, which hold every key), with up to `threads` threads: per-range
+/// histograms, one prefix sum over (digit, range), per-range scatters. tmp
+/// is scratch of v's size.
+template <class Codec>
+void radix_sort(const Codec& codec, std::vector<typename Codec::Entry>& v,
+                std::vector<typename Codec::Entry>& tmp, int bits, unsigned threads) {
     const std::size_t n = v.size();
     const std::size_t parts = std::max<std::size_t>(1, std::min<std::size_t>(threads, n / kMinEntriesPerBlock + 1));
     std::vector<std::size_t> at(parts + 1);
@@ -153,7 +191,9 @@ void radix_sort(std::vector<Entry>& v, std::vector<Entry>& tmp, int bits, unsign
     std::vector<std::size_t> count(parts * kRadixBuckets);
     for (int shift = 0; shift < bits; shift += kRadixBits) {
         std::fill(count.begin(), count.end(), 0);
-        auto digit = [shift](const Entry& e) { return static_cast<std::size_t>(e.key >> shift) & (kRadixBuckets - 1); };
+        auto digit = [&codec, shift](const typename Codec::Entry& e) {
+            return static_cast<std::size_t>(codec.key(e) >> shift) & (kRadixBuckets - 1);
+        };
         run_ranges(parts, static_cast<unsigned>(parts), [&](std::size_t lo, std::size_t hi) {
             for (std::size_t p = lo; p < hi; ++p)
                 for (std::size_t x = at[p]; x < at[p + 1]; ++x) ++count[p * kRadixBuckets + digit(v[x])];
@@ -174,67 +214,100 @@ void radix_sort(std::vector<Entry>& v, std::vector<Entry>& tmp, int bits, unsign
 }
 
 /// One band: cell layers [k0, k1) of the banded axis, and its triangles
-/// (ascending mesh indices) tris[0, nt).
+/// (ascending mesh indices) tris[0, nt) with ne grid entries in the band.
 struct Band {
     std::int32_t k0 = 0, k1 = 0;
     const std::uint32_t* tris = nullptr;
-    std::size_t nt = 0;
+    std::size_t nt = 0, ne = 0;
 
-    /// The key of cell (c[0], c[1], c[2]), whose layer c[grid.band] is in [k0, k1).
+    /// The key of cell (ca, cb, ck) (axes grid.a, grid.b, grid.band), ck in [k0, k1).
     std::uint64_t key(const Grid& g, std::int64_t ca, std::int64_t cb, std::int64_t ck) const {
         return static_cast<std::uint64_t>((ca * g.n[g.b] + cb) * (k1 - k0) + (ck - k0));
     }
+    /// Bits of the largest key.
+    int key_bits(const Grid& g) const {
+        return bits_for(static_cast<std::uint64_t>(g.n[g.a]) * static_cast<std::uint64_t>(g.n[g.b]) *
+                        static_cast<std::uint64_t>(k1 - k0));
+    }
+    /// The band's entries of a triangle with cells c.
+    std::size_t entries_of(const Grid& g, const CellBox& c) const {
+        const std::int32_t k_lo = std::max(c.lo[g.band], k0), k_hi = std::min(c.hi[g.band], k1 - 1);
+        return static_cast<std::size_t>(c.hi[g.a] - c.lo[g.a] + 1) * static_cast<std::size_t>(c.hi[g.b] - c.lo[g.b] + 1) *
+               static_cast<std::size_t>(k_hi - k_lo + 1);
+    }
 };
 
-/// A band's buffers, reused from band to band (their size follows the largest band).
+/// A band's buffers, reserved once for the largest band and reused.
+template <class Codec>
 struct BandBuffers {
     std::vector<Box3> boxes;
     std::vector<CellBox> cells;
-    std::vector<std::size_t> first;
-    std::vector<Entry> entries, tmp;
+    std::vector<typename Codec::Entry> entries, tmp;
 
+    /// Room for nt triangles and ne entries.
+    void reserve(std::size_t nt, std::size_t ne) {
+        boxes.reserve(nt);
+        cells.reserve(nt);
+        entries.reserve(ne);
+        tmp.reserve(ne);
+    }
     /// Bytes held.
     std::size_t bytes() const {
         return boxes.capacity() * sizeof(Box3) + cells.capacity() * sizeof(CellBox) +
-               first.capacity() * sizeof(std::size_t) + (entries.capacity() + tmp.capacity()) * sizeof(Entry);
+               (entries.capacity() + tmp.capacity()) * sizeof(typename Codec::Entry);
     }
 };
 
 /// Tests every overlapping pair of the cell runs in buf.entries[lo, hi)
 /// (which starts and ends at run boundaries) whose lowest common cell is
 /// the run's, counting into rep.
-void test_cells(const TriangleMesh& mesh, const Grid& grid, const Band& band, const BandBuffers& buf,
-                std::size_t lo, std::size_t hi, SelfIntersectionReport& rep) {
-    const std::vector<Entry>& entries = buf.entries;
+template <class Codec>
+void test_cells(const TriangleMesh& mesh, const Grid& grid, const Band& band, const Codec& codec,
+                const BandBuffers<Codec>& buf, std::size_t lo, std::size_t hi, SelfIntersectionReport& rep) {
+    const auto& entries = buf.entries;
     const int ax = grid.a, bx = grid.b, kx = grid.band;
+    const std::uint64_t layers = static_cast<std::uint64_t>(band.k1 - band.k0);
+    const std::uint64_t nb = static_cast<std::uint64_t>(grid.n[bx]);
     for (std::size_t run = lo; run < hi;) {
-        std::size_t end = run;
-        while (end < hi && entries[end].key == entries[run].key) ++end;
+        const std::uint64_t key = codec.key(entries[run]);
+        std::size_t end = run + 1;
+        while (end < hi && codec.key(entries[end]) == key) ++end;
+        if (end - run < 2) {
+            run = end;
+            continue;
+        }
+        // The run's cell (band.key inverted).
+        const std::int32_t rk = band.k0 + static_cast<std::int32_t>(key % layers);
+        const std::int32_t rb = static_cast<std::int32_t>(key / layers % nb);
+        const std::int32_t ra = static_cast<std::int32_t>(key / layers / nb);
         for (std::size_t x = run; x < end; ++x) {
-            const std::uint32_t lt = entries[x].tri;
+            const std::uint32_t lt = codec.tri(entries[x]);
             const Box3& bt = buf.boxes[lt];
             const CellBox& ct = buf.cells[lt];
+            const std::uint32_t t = band.tris[lt];
+            Point3 pt[3];
+            bool loaded = false;  // pt, once a pair of t is tested
             for (std::size_t y = x + 1; y < end; ++y) {
-                const std::uint32_t lu = entries[y].tri;
+                const std::uint32_t lu = codec.tri(entries[y]);
                 const Box3& bu = buf.boxes[lu];
                 if (bt.lo[0] > bu.hi[0] || bu.lo[0] > bt.hi[0] || bt.lo[1] > bu.hi[1] ||
                     bu.lo[1] > bt.hi[1] || bt.lo[2] > bu.hi[2] || bu.lo[2] > bt.hi[2])
                     continue;
                 // The cell of the lowest corner of the boxes' intersection:
                 // tested here only if it is this run's cell.
+                // Both contain the run's cell, so their low cells are at most it.
                 const CellBox& cu = buf.cells[lu];
-                const std::int32_t low_k = std::max(ct.lo[kx], cu.lo[kx]);
-                if (low_k < band.k0) continue;  // in an earlier band
-                if (band.key(grid, std::max(ct.lo[ax], cu.lo[ax]), std::max(ct.lo[bx], cu.lo[bx]), low_k) !=
-                    entries[run].key)
+                if (std::max(ct.lo[kx], cu.lo[kx]) != rk || std::max(ct.lo[ax], cu.lo[ax]) != ra ||
+                    std::max(ct.lo[bx], cu.lo[bx]) != rb)
                     continue;
                 ++rep.candidate_pairs;
-                const std::uint32_t t = band.tris[lt], u = band.tris[lu];
-                Point3 pt[3], pu[3];
-                for (int i = 0; i < 3; ++i) {
-                    pt[i] = mesh.vertices[mesh.triangles[t][i]];
-                    pu[i] = mesh.vertices[mesh.triangles[u][i]];
+                if (!loaded) {
+                    for (int i = 0; i < 3; ++i) pt[i] = mesh.vertices[mesh.triangles[t][i]];
+                    loaded = true;
                 }
+                const std::uint32_t u = band.tris[lu];
+                const Point3 pu[3] = {mesh.vertices[mesh.triangles[u][0]], mesh.vertices[mesh.triangles[u][1]],
+                                      mesh.vertices[mesh.triangles[u][2]]};
                 if (!detail::corners_intersect(pt, pu)) continue;
                 ++rep.intersecting_pairs;
                 rep.first_pairs.emplace_back(std::min(t, u), std::max(t, u));
@@ -247,66 +320,81 @@ void test_cells(const TriangleMesh& mesh, const Grid& grid, const Band& band, co
 
 /// Tests the pairs whose lowest common cell lies in `band`, counting into
 /// rep, on up to `threads` threads (buf: the band's buffers, reused).
-void test_band(const TriangleMesh& mesh, const Grid& grid, const Band& band, unsigned threads,
-               BandBuffers& buf, SelfIntersectionReport& rep, detail::SelfIntersectionStats& stats) {
-    const unsigned fill_threads = band.nt >= kMinEntriesPerBlock ? threads : 1;
+template <class Codec>
+void test_band(const TriangleMesh& mesh, const Grid& grid, const Band& band, const Codec& codec,
+               unsigned threads, BandBuffers<Codec>& buf, SelfIntersectionReport& rep) {
+    // Boxes and low cells, then (cell, triangle) entries of the band's
+    // layers, filled by fixed ranges of triangles at offsets from the
+    // ranges' counts, in triangle order, then sorted stably by cell: the
+    // same array for any thread count.
+    const std::size_t parts = band.ne >= kMinEntriesPerBlock ? std::min<std::size_t>(threads, band.nt) : 1;
     buf.boxes.resize(band.nt);
     buf.cells.resize(band.nt);
-    run_ranges(band.nt, fill_threads, [&](std::size_t lo, std::size_t hi) {
-        for (std::size_t x = lo; x < hi; ++x) {
-            buf.boxes[x] = box_of(mesh, band.tris[x]);
-            buf.cells[x] = grid.cells(buf.boxes[x]);
+    buf.entries.resize(band.ne);
+    std::vector<std::size_t> at(parts + 1, 0);
+    run_ranges(parts, static_cast<unsigned>(parts), [&](std::size_t plo, std::size_t phi) {
+        for (std::size_t p = plo; p < phi; ++p) {
+            std::size_t count = 0;
+            for (std::size_t x = band.nt * p / parts; x < band.nt * (p + 1) / parts; ++x) {
+                buf.boxes[x] = box_of(mesh, band.tris[x]);
+                buf.cells[x] = grid.cells(buf.boxes[x]);
+                count += band.entries_of(grid, buf.cells[x]);
+            }
+            at[p + 1] = count;
         }
     });
+    for (std::size_t p = 0; p < parts; ++p) at[p + 1] += at[p];
+    assert(at[parts] == band.ne);
     const int ax = grid.a, bx = grid.b, kx = grid.band;
-    // (cell, triangle) entries of the band's layers, filled by ranges of
-    // triangles at offsets from a prefix sum, in triangle order, then sorted
-    // stably by cell: the same array for any thread count.
-    buf.first.assign(band.nt + 1, 0);
-    for (std::size_t x = 0; x < band.nt; ++x) {
-        const CellBox& c = buf.cells[x];
-        const std::int32_t k_lo = std::max(c.lo[kx], band.k0), k_hi = std::min(c.hi[kx], band.k1 - 1);
-        buf.first[x + 1] = buf.first[x] + static_cast<std::size_t>(c.hi[ax] - c.lo[ax] + 1) *
-                                              static_cast<std::size_t>(c.hi[bx] - c.lo[bx] + 1) *
-                                              static_cast<std::size_t>(k_hi - k_lo + 1);
-    }
-    buf.entries.resize(buf.first.back());
-    run_ranges(band.nt, fill_threads, [&](std::size_t lo, std::size_t hi) {
-        for (std::size_t x = lo; x < hi; ++x) {
-            const CellBox& c = buf.cells[x];
-            const std::int32_t k_lo = std::max(c.lo[kx], band.k0), k_hi = std::min(c.hi[kx], band.k1 - 1);
-            std::size_t w = buf.first[x];
-            for (std::int64_t i = c.lo[ax]; i <= c.hi[ax]; ++i)
-                for (std::int64_t j = c.lo[bx]; j <= c.hi[bx]; ++j)
-                    for (std::int64_t k = k_lo; k <= k_hi; ++k)
-                        buf.entries[w++] = {band.key(grid, i, j, k), static_cast<std::uint32_t>(x)};
+    run_ranges(parts, static_cast<unsigned>(parts), [&](std::size_t plo, std::size_t phi) {
+        for (std::size_t p = plo; p < phi; ++p) {
+            std::size_t w = at[p];
+            for (std::size_t x = band.nt * p / parts; x < band.nt * (p + 1) / parts; ++x) {
+                const CellBox& c = buf.cells[x];
+                const std::int32_t k_lo = std::max(c.lo[kx], band.k0), k_hi = std::min(c.hi[kx], band.k1 - 1);
+                for (std::int64_t i = c.lo[ax]; i <= c.hi[ax]; ++i)
+                    for (std::int64_t j = c.lo[bx]; j <= c.hi[bx]; ++j)
+                        for (std::int64_t k = k_lo; k <= k_hi; ++k)
+                            buf.entries[w++] = codec.make(band.key(grid, i, j, k), static_cast<std::uint32_t>(x));
+            }
         }
     });
-    const std::size_t ne = buf.entries.size();
-    const std::uint64_t cells = static_cast<std::uint64_t>(grid.n[ax]) * static_cast<std::uint64_t>(grid.n[bx]) *
-                                static_cast<std::uint64_t>(band.k1 - band.k0);
-    int key_bits = 0;
-    while (key_bits < 64 && (cells - 1) >> key_bits) ++key_bits;
-    radix_sort(buf.entries, buf.tmp, key_bits, threads);
-    stats.entries += ne;
-    stats.peak_entries = std::max(stats.peak_entries, ne);
+    radix_sort(codec, buf.entries, buf.tmp, band.key_bits(grid), threads);
 
     // Runs of one cell, split at run boundaries into blocks; each block
     // counts and keeps its own smallest pairs, merged in block order.
+    const std::size_t ne = band.ne;
     const std::size_t blocks = threads == 1 ? 1
         : std::max<std::size_t>(1, std::min<std::size_t>(ne / kMinEntriesPerBlock, kBlocksPerThread * threads));
     std::vector<std::size_t> cut(blocks + 1, ne);
     cut[0] = 0;
     for (std::size_t k = 1; k < blocks; ++k) {
         std::size_t c = std::max(cut[k - 1], ne * k / blocks);
-        while (c > cut[k - 1] && c < ne && buf.entries[c].key == buf.entries[c - 1].key) ++c;
+        while (c > cut[k - 1] && c < ne && codec.key(buf.entries[c]) == codec.key(buf.entries[c - 1])) ++c;
         cut[k] = c;
     }
     std::vector<SelfIntersectionReport> part(blocks);
     parallel_for(blocks, threads, [&](std::size_t k) {
-        test_cells(mesh, grid, band, buf, cut[k], cut[k + 1], part[k]);
+        test_cells(mesh, grid, band, codec, buf, cut[k], cut[k + 1], part[k]);
     });
     for (const SelfIntersectionReport& p : part) merge_report(rep, p);
+}
+
+/// Tests every band with entries of kind Codec, counting into rep; returns
+/// the bytes of the band buffers.
+template <class Codec>
+std::size_t test_bands(const TriangleMesh& mesh, const Grid& grid, const std::vector<Band>& bands,
+                       const Codec& codec, unsigned threads, SelfIntersectionReport& rep) {
+    BandBuffers<Codec> buf;
+    std::size_t nt = 0, ne = 0;
+    for (const Band& band : bands) {
+        nt = std::max(nt, band.nt);
+        ne = std::max(ne, band.ne);
+    }
+    buf.reserve(nt, ne);
+    for (const Band& band : bands)
+        if (band.nt >= 2) test_band(mesh, grid, band, codec, threads, buf, rep);
+    return buf.bytes();
 }
 
 /// A chunk's share of the sums that fix the grid.
@@ -315,6 +403,136 @@ struct ChunkSums {
     double extent_sum = 0.0;
     std::size_t usable = 0;
 };
+
+/// The bands: their first layers (then the layer count), entries and
+/// triangle lists (triangles of band b: tris[first[b], first[b + 1]),
+/// ascending).
+struct BandPlan {
+    std::vector<std::int32_t> k0;
+    std::vector<std::uint64_t> ne;
+    std::vector<std::size_t> first;
+    std::vector<std::uint32_t> tris;
+
+    /// Bytes held.
+    std::size_t bytes() const {
+        return k0.capacity() * sizeof(std::int32_t) + ne.capacity() * sizeof(std::uint64_t) +
+               first.capacity() * sizeof(std::size_t) + tris.capacity() * sizeof(std::uint32_t);
+    }
+};
+
+/// Sets the grid's cell counts from the box of all triangles, and the
+/// banded axis: the one with the most cells (z on ties).
+void set_extent(Grid& grid, const Box3& all) {
+    const CellBox top = grid.cells(all);
+    for (int i = 0; i < 3; ++i) grid.n[i] = std::int64_t{top.hi[i]} + 1;
+    grid.band = 2;
+    for (int i = 1; i >= 0; --i)
+        if (grid.n[i] > grid.n[grid.band]) grid.band = i;
+    grid.a = grid.band == 0 ? 1 : 0;
+    grid.b = grid.band == 2 ? 1 : 2;
+}
+
+/// The grid entries along the banded axis, in groups of 2^shift layers
+/// (shift the least keeping the groups no more than the triangles, so the
+/// histograms stay O(n) on sparse grids): per group, the entries of
+/// triangles whose first or last group it is (direct) and of triangles
+/// passing through (middle, a difference array); triangles starting and
+/// ending per group; and the total.
+struct LayerCounts {
+    int shift = 0;
+    std::size_t groups = 0;
+    std::vector<std::uint64_t> direct, middle;
+    std::vector<std::uint32_t> starts, ends;
+    double total = 0.0;
+};
+
+/// The LayerCounts of the usable triangles (one pass, in triangle order).
+LayerCounts count_layers(const TriangleMesh& mesh, const Grid& grid, const std::vector<std::uint8_t>& usable,
+                         std::size_t n_usable) {
+    const int kx = grid.band;
+    const std::size_t layers = static_cast<std::size_t>(grid.n[kx]);
+    LayerCounts lc;
+    while (((layers - 1) >> lc.shift) + 1 > std::max<std::size_t>(n_usable, 1)) ++lc.shift;
+    const int s = lc.shift;
+    lc.groups = ((layers - 1) >> s) + 1;
+    const std::size_t g_len = std::size_t{1} << s;
+    lc.direct.assign(lc.groups, 0);
+    lc.middle.assign(lc.groups + 1, 0);
+    lc.starts.assign(lc.groups, 0);
+    lc.ends.assign(lc.groups, 0);
+    for (std::uint32_t t = 0; t < usable.size(); ++t) {
+        if (!usable[t]) continue;
+        const CellBox c = grid.cells(box_of(mesh, t));
+        lc.total += cell_count(c);
+        // Wraps mod 2^64 only when the total is too large to use (the
+        // grid is then coarsened and counted again).
+        const std::uint64_t per_layer = static_cast<std::uint64_t>(c.hi[grid.a] - c.lo[grid.a] + 1) *
+                                        static_cast<std::uint64_t>(c.hi[grid.b] - c.lo[grid.b] + 1);
+        const std::size_t lo = static_cast<std::size_t>(c.lo[kx]), hi = static_cast<std::size_t>(c.hi[kx]);
+        const std::size_t glo = lo >> s, ghi = hi >> s;
+        ++lc.starts[glo];
+        ++lc.ends[ghi];
+        if (glo == ghi) {
+            lc.direct[glo] += per_layer * (hi - lo + 1);
+            continue;
+        }
+        lc.direct[glo] += per_layer * ((glo + 1) * g_len - lo);
+        lc.direct[ghi] += per_layer * (hi - ghi * g_len + 1);
+        lc.middle[glo + 1] += per_layer * g_len;
+        lc.middle[ghi] -= per_layer * g_len;  // mod 2^64, undone by the running sum
+    }
+    return lc;
+}
+
+/// Cuts the layers of the banded axis into bands of at most band_entries
+/// entries (or one group of layers) and lists each band's triangles (those
+/// whose cells reach its layers).
+BandPlan plan_bands(const TriangleMesh& mesh, const Grid& grid, const std::vector<std::uint8_t>& usable,
+                    const LayerCounts& lc, std::size_t band_entries) {
+    const int kx = grid.band;
+    const std::uint32_t nf = static_cast<std::uint32_t>(usable.size());
+    const std::size_t layers = static_cast<std::size_t>(grid.n[kx]);
+    const std::size_t groups = lc.groups, g_len = std::size_t{1} << lc.shift;
+    const std::vector<std::uint64_t>&direct = lc.direct, &middle = lc.middle;
+    const std::vector<std::uint32_t>&starts = lc.starts, &ends = lc.ends;
+
+    // Bands: runs of groups, closed before the group that would pass
+    // band_entries; band b reaches groups [gb, ge): its triangles started
+    // before ge and did not end before gb.
+    BandPlan plan;
+    plan.k0.push_back(0);
+    plan.first.push_back(0);
+    std::uint64_t running = 0, in_band = 0;
+    std::size_t started = 0, ended_before = 0, band_g0 = 0;
+    for (std::size_t g = 0; g <= groups; ++g) {
+        const std::uint64_t in_group = g < groups ? (running += middle[g]) + direct[g] : 0;
+        if (g == groups || (in_band > 0 && in_band + in_group > band_entries)) {
+            plan.ne.push_back(in_band);
+            plan.first.push_back(plan.first.back() + (started - ended_before));
+            plan.k0.push_back(static_cast<std::int32_t>(std::min(layers, g * g_len)));
+            for (; band_g0 < g; ++band_g0) ended_before += ends[band_g0];
+            in_band = 0;
+        }
+        if (g == groups) break;
+        in_band += in_group;
+        started += starts[g];
+    }
+    // The lists, in triangle order.
+    const std::size_t nb = plan.ne.size();
+    plan.tris.resize(plan.first.back());
+    std::vector<std::size_t> at(plan.first.begin(), plan.first.end() - 1);
+    for (std::uint32_t t = 0; t < nf; ++t) {
+        if (!usable[t]) continue;
+        const double z0 = coord(mesh.vertices[mesh.triangles[t][0]], kx);
+        const double z1 = coord(mesh.vertices[mesh.triangles[t][1]], kx);
+        const double z2 = coord(mesh.vertices[mesh.triangles[t][2]], kx);
+        const std::int32_t lo = grid.cell(std::min({z0, z1, z2}), kx), hi = grid.cell(std::max({z0, z1, z2}), kx);
+        std::size_t band = static_cast<std::size_t>(
+            std::upper_bound(plan.k0.begin(), plan.k0.end() - 1, lo) - plan.k0.begin() - 1);
+        for (; band < nb && plan.k0[band] <= hi; ++band) plan.tris[at[band]++] = t;
+    }
+    return plan;
+}
 
 }  // namespace
 
@@ -374,104 +592,45 @@ SelfIntersectionReport find_self_intersections(const TriangleMesh& mesh, unsigne
     double cell = kCellPerMeanExtent * total.extent_sum / static_cast<double>(total.usable);
     cell = std::max(cell, span / static_cast<double>(kCellsPerAxis - 1));
     grid.inv_cell = cell > 0.0 && std::isfinite(1.0 / cell) ? 1.0 / cell : 1.0;
-    std::vector<double> counts(chunks);
+    LayerCounts lc;
     for (;;) {  // ends: once every box spans at most 2 cells per axis, total <= 8 n
-        parallel_for(chunks, threads, [&](std::size_t c) {
-            double s = 0.0;
-            for (std::size_t t = c * kSumChunk; t < std::min<std::size_t>(nf, (c + 1) * kSumChunk); ++t)
-                if (usable[t]) s += cell_count(grid.cells(box_of(mesh, static_cast<std::uint32_t>(t))));
-            counts[c] = s;
-        });
-        double entries = 0.0;
-        for (double s : counts) entries += s;
-        if (entries <= kMaxEntriesPerTriangle * static_cast<double>(total.usable)) break;
+        set_extent(grid, all);
+        lc = count_layers(mesh, grid, usable, total.usable);
+        if (lc.total <= kMaxEntriesPerTriangle * static_cast<double>(total.usable)) break;
         grid.inv_cell *= 0.5;
     }
-    const CellBox top = grid.cells(all);
-    for (int i = 0; i < 3; ++i) grid.n[i] = std::int64_t{top.hi[i]} + 1;
-    grid.band = 2;  // the axis with the most cells (z on ties)
-    for (int i = 1; i >= 0; --i)
-        if (grid.n[i] > grid.n[grid.band]) grid.band = i;
-    grid.a = grid.band == 0 ? 1 : 0;
-    grid.b = grid.band == 2 ? 1 : 2;
-    const int kx = grid.band;
-    const std::size_t layers = static_cast<std::size_t>(grid.n[kx]);
-
-    // Entries per layer (a difference array), and triangles starting and
-    // ending per layer; bands are runs of layers of at most band_entries
-    // entries (or one layer), each with the triangles its layers reach.
-    std::vector<std::uint64_t> layer_entries(layers + 1, 0);
-    std::vector<std::uint32_t> starts(layers + 1, 0), ends(layers + 1, 0);
-    for (std::uint32_t t = 0; t < nf; ++t) {
-        if (!usable[t]) continue;
-        const CellBox c = grid.cells(box_of(mesh, t));
-        const std::uint64_t per_layer = static_cast<std::uint64_t>(c.hi[grid.a] - c.lo[grid.a] + 1) *
-                                        static_cast<std::uint64_t>(c.hi[grid.b] - c.lo[grid.b] + 1);
-        layer_entries[static_cast<std::size_t>(c.lo[kx])] += per_layer;
-        layer_entries[static_cast<std::size_t>(c.hi[kx]) + 1] -= per_layer;  // mod 2^64, undone by the sum
-        ++starts[static_cast<std::size_t>(c.lo[kx])];
-        ++ends[static_cast<std::size_t>(c.hi[kx])];
-    }
-    stats.peak_bytes = std::max(stats.peak_bytes, fixed_bytes + layer_entries.capacity() * sizeof(std::uint64_t) +
-                                                      (starts.capacity() + ends.capacity()) * sizeof(std::uint32_t));
-    std::vector<std::int32_t> band_k0{0};  // first layer of each band, then `layers`
-    std::uint64_t in_layer = 0, in_band = 0;
-    for (std::size_t k = 0; k < layers; ++k) {
-        in_layer += layer_entries[k];
-        if (in_band > 0 && in_band + in_layer > band_entries) {
-            band_k0.push_back(static_cast<std::int32_t>(k));
-            in_band = 0;
-        }
-        in_band += in_layer;
-    }
-    band_k0.push_back(static_cast<std::int32_t>(layers));
-    std::vector<std::uint64_t>().swap(layer_entries);
-    const std::size_t nb = band_k0.size() - 1;
-    // Triangles reaching layers [k0, k1): started before k1, not ended before k0.
-    std::vector<std::size_t> band_first(nb + 1, 0);
-    {
-        std::size_t started = 0, ended = 0, k = 0;
-        for (std::size_t band = 0; band < nb; ++band) {
-            for (; k < static_cast<std::size_t>(band_k0[band]); ++k) ended += ends[k];
-            std::size_t started_before_end = started;
-            for (std::size_t j = static_cast<std::size_t>(band_k0[band]); j < static_cast<std::size_t>(band_k0[band + 1]); ++j)
-                started_before_end += starts[j];
-            band_first[band + 1] = band_first[band] + (started_before_end - ended);
-            started = started_before_end;
-        }
-    }
-    std::vector<std::uint32_t>().swap(starts);
-    std::vector<std::uint32_t>().swap(ends);
-    std::vector<std::uint32_t> band_tris(band_first.back());
-    {
-        std::vector<std::size_t> at(band_first.begin(), band_first.end() - 1);
-        for (std::uint32_t t = 0; t < nf; ++t) {
-            if (!usable[t]) continue;
-            const Box3 b = box_of(mesh, t);
-            const std::int32_t lo = grid.cell(b.lo[kx], kx), hi = grid.cell(b.hi[kx], kx);
-            std::size_t band = static_cast<std::size_t>(
-                std::upper_bound(band_k0.begin(), band_k0.end() - 1, lo) - band_k0.begin() - 1);
-            for (; band < nb && band_k0[band] <= hi; ++band) band_tris[at[band]++] = t;
-        }
-    }
+    stats.peak_bytes = std::max(stats.peak_bytes, fixed_bytes +
+                                                      (lc.direct.capacity() + lc.middle.capacity()) * sizeof(std::uint64_t) +
+                                                      (lc.starts.capacity() + lc.ends.capacity()) * sizeof(std::uint32_t));
+    const BandPlan plan = plan_bands(mesh, grid, usable, lc, band_entries);
+    lc = LayerCounts();
     std::vector<std::uint8_t>().swap(usable);
-    const std::size_t list_bytes = sums.capacity() * sizeof(ChunkSums) + band_tris.capacity() * sizeof(std::uint32_t) +
-                                   band_first.capacity() * sizeof(std::size_t) + band_k0.capacity() * sizeof(std::int32_t);
-
-    stats.list_bytes = list_bytes;
-    BandBuffers buf;
+    const std::size_t nb = plan.ne.size();
+    stats.list_bytes = plan.bytes();
+    std::vector<Band> bands(nb);
+    int key_bits = 0, tri_bits = 0;
     for (std::size_t b = 0; b < nb; ++b) {
-        Band band;
-        band.k0 = band_k0[b];
-        band.k1 = band_k0[b + 1];
-        band.tris = band_tris.data() + band_first[b];
-        band.nt = band_first[b + 1] - band_first[b];
-        if (band.nt < 2) continue;
-        test_band(mesh, grid, band, threads, buf, rep, stats);
-        stats.peak_bytes = std::max(stats.peak_bytes, list_bytes + buf.bytes());
+        Band& band = bands[b];
+        band.k0 = plan.k0[b];
+        band.k1 = plan.k0[b + 1];
+        band.tris = plan.tris.data() + plan.first[b];
+        band.nt = plan.first[b + 1] - plan.first[b];
+        band.ne = static_cast<std::size_t>(plan.ne[b]);
+        key_bits = std::max(key_bits, band.key_bits(grid));
+        tri_bits = std::max(tri_bits, bits_for(band.nt));
+        stats.entries += band.ne;
+        stats.peak_entries = std::max(stats.peak_entries, band.ne);
     }
+    std::size_t buffer_bytes;
+    if (key_bits + tri_bits <= 64) {
+        buffer_bytes = test_bands(mesh, grid, bands, Packed(tri_bits), threads, rep);
+    } else {
+        buffer_bytes = test_bands(mesh, grid, bands, Wide{}, threads, rep);
+        stats.wide_entries = true;
+    }
+    stats.peak_bytes = std::max(stats.peak_bytes, stats.list_bytes + buffer_bytes + bands.capacity() * sizeof(Band));
     stats.bands = nb;
-    stats.band_axis = kx;
+    stats.band_axis = grid.band;
     trim_pairs(rep.first_pairs);
     if (stats_out) *stats_out = stats;
     return rep;
