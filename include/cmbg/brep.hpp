@@ -34,12 +34,18 @@
 //
 // Complexity: building, check() and repair_pinches() are O(n) counting sorts
 // by vertex plus sorts inside each vertex's star (O(n log n) at worst);
-// the self-intersection test radix-sorts (grid cell, triangle) entries of a
-// uniform grid with dense cell keys, whose cell is twice the mean triangle
-// extent: O(n) per pass (key bits / 11 passes) plus the pair tests in each
-// cell, O(n) for meshes of evenly sized triangles; memory stays O(n) (the
-// cell grows until the entries fit 16 per triangle), and time degrades only
-// where many triangles crowd one cell (e.g. huge triangles next to tiny ones).
+// the self-intersection test uses a uniform grid whose cell is twice the
+// mean triangle extent (grown until the entries fit 16 per triangle), cut
+// along its longest axis into bands of cell layers of about 2^17 (cell,
+// triangle) entries; each band's entries are packed into 64-bit words and
+// radix-sorted (O(entries) per pass, band key bits / 11 passes), then the
+// pairs in each cell are tested: O(n) for meshes of evenly sized triangles,
+// degrading only where many triangles crowd one cell (e.g. huge triangles
+// next to tiny ones). Memory beyond the mesh: one byte per triangle, then
+// one index per triangle and band it reaches, plus the largest band's
+// buffers (about 72 bytes per band triangle and 16 per entry); so about
+// 8 bytes per triangle on large reconstructions, and O(n) at worst (a
+// mesh whose entries crowd one layer is one band).
 #pragma once
 
 #include <array>
