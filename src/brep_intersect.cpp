@@ -11,28 +11,33 @@
 //
 // Bands: the cell layers along the axis with the most cells are cut into
 // bands of about detail::kSelfIntersectionBandEntries entries, processed one
-// after the other; a triangle takes part in every band its cells reach, with entries only for
-// the band's layers, so a pair is still tested in exactly one cell. Only the
-// band's boxes, cells and entries are held (the buffers are reused), plus
-// one byte per triangle and the band lists (one index per triangle and band
-// it reaches): memory follows the band, not the mesh, unless one layer
-// holds most of the mesh.
+// after the other; a triangle takes part in every band its cells reach,
+// with entries only for the band's layers, so a pair is still tested in
+// exactly one cell. Only the band's boxes, cells and entries are held (the
+// buffers are reserved once for the largest band), plus one byte per
+// triangle and the band lists (one index per triangle and band it reaches):
+// memory follows the band, not the mesh, unless one layer holds most of it.
 //
 // Keys number the band's cells (a * nb + b) * L + (k - k0) (a, b the other
 // two axes, L layers from k0), so they need only log2 of the band's cell
-// count bits; a band's entries are made in triangle order and sorted by a
-// stable LSD radix sort on those bits, which gives (cell, triangle) order.
-// The cell of the lowest corner of two boxes' intersection is the maximum of
-// their low cells (the cell map is monotone): no floor() per pair.
+// count bits; with the band's triangle index below them they make one
+// 64-bit word (or, on huge sparse grids where they do not fit, a key and an
+// index side by side). A band's entries are made in triangle order and
+// sorted by a stable LSD radix sort on the key bits, which gives (cell,
+// triangle) order. The cell of the lowest corner of two boxes' intersection
+// is the maximum of their low cells (the cell map is monotone): no cell
+// computation per pair.
 //
 // Threads (detail::find_self_intersections): the degeneracy tests and the
-// sums that fix the grid run on fixed chunks of triangles combined in chunk
-// order; in a band, the box and entry fill, the radix passes (per-range
-// histograms and scatters to offsets from one prefix sum) and the pair tests
-// run on disjoint index sets, each writing only its own slots; the cell runs
-// are cut at run boundaries into blocks handed to whichever thread is free.
-// The counts are sums and the listed pairs the smallest found, so the report
-// is the same for any thread count and any band size.
+// box and extent sums that fix the grid run on fixed chunks of triangles
+// combined in chunk order; the layer counts and the band lists are one
+// sequential pass each; in a band, the box and entry fill, the radix passes
+// (per-range histograms and scatters to offsets from one prefix sum) and
+// the pair tests run on disjoint index sets, each writing only its own
+// slots; the cell runs are cut at run boundaries into blocks handed to
+// whichever thread is free. The counts are sums and the listed pairs the
+// smallest found, so the report is the same for any thread count and any
+// band size.
 //
 // Pair test: brep_intersect_pair.cpp (exact, orient3d / orient2d).
 #include <algorithm>
@@ -323,7 +328,7 @@ void test_cells(const TriangleMesh& mesh, const Grid& grid, const Band& band, co
 template <class Codec>
 void test_band(const TriangleMesh& mesh, const Grid& grid, const Band& band, const Codec& codec,
                unsigned threads, BandBuffers<Codec>& buf, SelfIntersectionReport& rep) {
-    // Boxes and low cells, then (cell, triangle) entries of the band's
+    // Boxes and cells, then (cell, triangle) entries of the band's
     // layers, filled by fixed ranges of triangles at offsets from the
     // ranges' counts, in triangle order, then sorted stably by cell: the
     // same array for any thread count.
