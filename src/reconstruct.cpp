@@ -83,105 +83,6 @@ Error prepare_slice(Slice& slice, int index, const ReconstructOptions& options,
     return Error{};
 }
 
-/// Removes the connected parts (vertices shared) of the mesh whose every
-/// triangle lies in one slice plane (its three vertices from one slice;
-/// slice_begin[i] is slice i's first global vertex id, size n + 1): closed
-/// flat double sheets that pairwise cancellation missed because the two
-/// sides were triangulated differently. A part with any lateral triangle is
-/// kept. Returns the number of triangles removed. O(V + T α).
-std::uint64_t remove_flat_parts(std::vector<Tri>& tris, const std::vector<std::uint32_t>& slice_begin) {
-    const std::uint32_t vertex_count = slice_begin.back();
-    std::vector<std::uint32_t> parent(vertex_count);
-    for (std::uint32_t v = 0; v < vertex_count; ++v) parent[v] = v;
-    auto find = [&parent](std::uint32_t v) {
-        while (parent[v] != v) v = parent[v] = parent[parent[v]];  // path halving
-        return v;
-    };
-    for (const Tri& t : tris) {
-        const std::uint32_t a = find(t[0]), b = find(t[1]), c = find(t[2]);
-        parent[b] = a;
-        parent[find(c)] = a;
-    }
-    auto slice_of = [&slice_begin](std::uint32_t v) {
-        return std::upper_bound(slice_begin.begin(), slice_begin.end(), v) - slice_begin.begin() - 1;
-    };
-    std::vector<bool> lateral(vertex_count, false);  // per root: has a lateral triangle
-    for (const Tri& t : tris) {
-        const auto s0 = slice_of(t[0]);
-        if (slice_of(t[1]) != s0 || slice_of(t[2]) != s0) lateral[find(t[0])] = true;
-    }
-    const std::size_t before = tris.size();
-    tris.erase(std::remove_if(tris.begin(), tris.end(),
-                              [&](const Tri& t) { return !lateral[find(t[0])]; }),
-               tris.end());
-    return before - tris.size();
-}
-
-/// Removes pairs of triangles with the same vertices and opposite
-/// orientations (caps of one region from both sides); returns the pair count.
-/// In each group of equal vertex sets the first (by index) "even" triangles
-/// cancel against the first "odd" ones. Keys are bucketed by their smallest
-/// vertex (a counting sort over vertex_count ids, stable, so indices ascend
-/// in a bucket) and each small bucket is sorted: O(n) for mesh-like input.
-std::uint64_t cancel_opposite_pairs(std::vector<Tri>& tris, std::uint32_t vertex_count) {
-    struct Key {
-        std::uint64_t rest;   ///< (middle << 32 | largest) of the sorted vertices
-        std::uint32_t odd;    ///< orientation relative to the sorted order
-        std::uint32_t index;
-    };
-    std::vector<std::uint32_t> begin(std::size_t{vertex_count} + 1, 0);
-    std::vector<std::uint32_t> smallest(tris.size());
-    for (std::uint32_t i = 0; i < tris.size(); ++i) {
-        smallest[i] = *std::min_element(tris[i].begin(), tris[i].end());
-        ++begin[smallest[i] + 1];
-    }
-    for (std::size_t v = 0; v < vertex_count; ++v) begin[v + 1] += begin[v];
-    std::vector<Key> keys(tris.size());
-    {
-        std::vector<std::uint32_t> fill(begin.begin(), begin.end() - 1);
-        for (std::uint32_t i = 0; i < tris.size(); ++i) {
-            Tri t = tris[i];
-            // Rotate the smallest index first: orientation is kept; then it is
-            // "even" when the other two ascend.
-            const int m = static_cast<int>(std::min_element(t.begin(), t.end()) - t.begin());
-            std::rotate(t.begin(), t.begin() + m, t.end());
-            const std::uint64_t lo = std::min(t[1], t[2]), hi = std::max(t[1], t[2]);
-            keys[fill[smallest[i]]++] = {(lo << 32) | hi, t[1] > t[2] ? 1u : 0u, i};
-        }
-    }
-    std::vector<std::uint32_t>().swap(smallest);
-    const auto less = [](const Key& a, const Key& b) {
-        if (a.rest != b.rest) return a.rest < b.rest;
-        if (a.odd != b.odd) return a.odd < b.odd;
-        return a.index < b.index;
-    };
-    std::vector<std::uint8_t> gone(tris.size(), 0);
-    std::uint64_t pairs = 0;
-    for (std::size_t v = 0; v < vertex_count; ++v) {
-        const std::size_t b0 = begin[v], b1 = begin[v + 1];
-        if (b1 - b0 < 2) continue;
-        std::sort(keys.begin() + static_cast<std::ptrdiff_t>(b0),
-                  keys.begin() + static_cast<std::ptrdiff_t>(b1), less);
-        for (std::size_t i = b0; i < b1;) {
-            std::size_t j = i, mid = i;
-            while (j < b1 && keys[j].rest == keys[i].rest) ++j;
-            while (mid < j && !keys[mid].odd) ++mid;
-            const std::size_t cancel = std::min(mid - i, j - mid);
-            for (std::size_t k = 0; k < cancel; ++k) {
-                gone[keys[i + k].index] = 1;
-                gone[keys[mid + k].index] = 1;
-            }
-            pairs += cancel;
-            i = j;
-        }
-    }
-    std::size_t w = 0;
-    for (std::size_t i = 0; i < tris.size(); ++i)
-        if (!gone[i]) tris[w++] = tris[i];
-    tris.resize(w);
-    return pairs;
-}
-
 /// How many slices each chunk of the stream holds, per thread: a step runs
 /// the slabs of one chunk while the next chunk is prepared, so about
 /// 2 * kChunkPerThread * threads + 1 prepared slices are alive at once;
@@ -317,27 +218,21 @@ Result<Reconstruction> reconstruct(Stack stack, const ReconstructOptions& option
         report.seconds_slabs = wall * (1.0 - share);
     }
 
-    // Assemble: global vertices, all triangles in slab order.
+    // Assemble (reconstruct_assemble.cpp): per slab and per slice plane,
+    // on the threads.
     t0 = Clock::now();
-    std::vector<Tri> tris;
     {
-        std::size_t total = 0;
-        for (const std::vector<Tri>& s : slab_tris) total += s.size();
-        tris.reserve(total);
+        std::vector<double> z(n);
+        for (std::size_t i = 0; i < n; ++i) z[i] = stack.slices[i].z;
+        const detail::AssemblyCounts counts =
+            detail::assemble_slabs(slab_tris, points, z, threads, result.value.mesh);
+        report.cancelled_caps = counts.cancelled_caps;
+        report.flat_triangles = counts.flat_triangles;
+        std::vector<std::vector<Tri>>().swap(slab_tris);
+        std::vector<std::vector<Point2>>().swap(points);
     }
-    for (std::vector<Tri>& s : slab_tris) {
-        tris.insert(tris.end(), s.begin(), s.end());
-        std::vector<Tri>().swap(s);
-    }
-    report.cancelled_caps = cancel_opposite_pairs(tris, offset);
-    {
-        std::vector<std::uint32_t> slice_begin(n + 1, 0);
-        for (std::size_t i = 0; i < n; ++i)
-            slice_begin[i + 1] = slice_begin[i] + static_cast<std::uint32_t>(points[i].size());
-        assert(slice_begin[n] == offset);
-        report.flat_triangles = remove_flat_parts(tris, slice_begin);
-    }
-    if (tris.empty()) {
+    TriangleMesh& mesh = result.value.mesh;
+    if (mesh.triangles.empty()) {
         // Every region was capped from both sides and cancelled: no region
         // overlaps one of an adjacent slice (one slice only, or contours no
         // neighbour maps to). An empty mesh is no solid; say so as a value.
@@ -348,25 +243,6 @@ Result<Reconstruction> reconstruct(Stack stack, const ReconstructOptions& option
                                   "region of an adjacent slice, so every region has zero thickness");
         return result;
     }
-    std::vector<std::uint32_t> new_id(offset, kNone);
-    for (const Tri& t : tris)
-        for (std::uint32_t v : t) new_id[v] = 0;
-    TriangleMesh& mesh = result.value.mesh;
-    std::uint32_t first = 0;  // mesh id of slice i's vertex 0
-    for (std::size_t i = 0; i < n; ++i) {
-        const std::vector<Point2>& pts = points[i];
-        for (std::uint32_t v = 0; v < pts.size(); ++v) {
-            const std::uint32_t g = first + v;
-            if (new_id[g] == kNone) continue;
-            new_id[g] = static_cast<std::uint32_t>(mesh.vertices.size());
-            mesh.vertices.push_back({pts[v].x, pts[v].y, stack.slices[i].z});
-        }
-        first += static_cast<std::uint32_t>(pts.size());
-        std::vector<Point2>().swap(points[i]);
-    }
-    for (Tri& t : tris) t = {new_id[t[0]], new_id[t[1]], new_id[t[2]]};
-    std::vector<std::uint32_t>().swap(new_id);
-    mesh.triangles = std::move(tris);
     report.seconds_assemble = since(t0);
 
     // Check, with the pinch repair folded in. repair_pinches changes nothing

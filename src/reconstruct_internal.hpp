@@ -49,4 +49,23 @@ void trace_footprint(const SliceTriangulation& lower, const SliceTriangulation& 
                              const ReconstructOptions& options, SlabReport& report,
                              std::vector<std::array<std::uint32_t, 3>>& out);
 
+// ---- the assembly (reconstruct_assemble.cpp)
+
+/// What the assembly removed.
+struct AssemblyCounts {
+    std::uint64_t cancelled_caps = 0;  ///< pairs of opposite triangles on equal vertices
+    std::uint64_t flat_triangles = 0;  ///< triangles of parts lying in one slice plane
+};
+
+/// The slabs' triangles (slab_tris[k], k = 0 .. n, in global vertex ids:
+/// slice i's vertex v is the sum of the earlier slices' point counts plus
+/// v) as one mesh: opposite pairs cancelled, flat parts removed, used
+/// vertices (points[i] at height z[i]) renumbered in global order,
+/// triangles in slab order. The mesh is empty when no triangle is left.
+/// The same bytes for any thread count.
+[[nodiscard]] AssemblyCounts assemble_slabs(std::vector<std::vector<std::array<std::uint32_t, 3>>>& slab_tris,
+                                            const std::vector<std::vector<Point2>>& points,
+                                            const std::vector<double>& z, unsigned threads,
+                                            TriangleMesh& mesh);
+
 }  // namespace cmbg::detail
