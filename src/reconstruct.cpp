@@ -8,6 +8,7 @@
 #include <chrono>
 #include <thread>
 
+#include "brep_check_internal.hpp"
 #include "brep_internal.hpp"
 #include "cmbg/repair.hpp"
 #include "parallel.hpp"
@@ -88,6 +89,10 @@ Error prepare_slice(Slice& slice, int index, const ReconstructOptions& options,
 /// 2 * kChunkPerThread * threads + 1 prepared slices are alive at once;
 /// more per chunk means fewer barriers (idle threads) but more memory.
 constexpr std::size_t kChunkPerThread = 6;
+
+/// Whether the topology check runs beside the self-intersection test (one
+/// thread against the test's threads) rather than before it on all threads.
+constexpr bool kCheckBeside = true;
 
 /// Frees what a slice's two slabs needed, keeping only its subdivided
 /// points for the assembly; the input contours go too (polygons hold copies
@@ -255,27 +260,29 @@ Result<Reconstruction> reconstruct(Stack stack, const ReconstructOptions& option
     // pair blocks go to whichever thread is free. Each task writes only its
     // own result: the same report for any thread count.
     t0 = Clock::now();
-    CheckOptions co;
-    co.self_intersections = false;  // run below on the pipeline's threads, same report
     TriangleMesh repaired;
     bool was_repaired = false;
-    auto check_and_repair = [&]() {
-        report.mesh = check(mesh, co);
+    auto check_and_repair = [&](unsigned topology_threads) {
+        report.mesh = detail::check_topology(mesh, topology_threads);
         if (!options.repair_pinches ||
             (report.mesh.nonmanifold_edges == 0 && report.mesh.pinched_vertices == 0))
             return;
         repaired = mesh;
         report.pinch_repairs = repair_pinches(repaired);
-        report.mesh = check(repaired, co);
+        report.mesh = detail::check_topology(repaired, topology_threads);
         was_repaired = true;
     };
     SelfIntersectionReport si;
-    const bool beside = options.self_intersections && threads > 1;
-    detail::parallel_for(beside ? 2 : 1, beside ? 2 : 1, [&](std::size_t task) {
-        if (task == 0) check_and_repair();
-        else si = detail::find_self_intersections(mesh, threads);
-    });
-    if (options.self_intersections && !beside) si = detail::find_self_intersections(mesh, threads);
+    const bool beside = options.self_intersections && threads > 1 && kCheckBeside;
+    if (beside) {
+        detail::parallel_for(2, 2, [&](std::size_t task) {
+            if (task == 0) check_and_repair(1);
+            else si = detail::find_self_intersections(mesh, threads);
+        });
+    } else {
+        check_and_repair(threads);
+        if (options.self_intersections) si = detail::find_self_intersections(mesh, threads);
+    }
     if (options.self_intersections) report.mesh.self_intersections = std::move(si);
     if (was_repaired) mesh = std::move(repaired);
     report.seconds_check = since(t0);

@@ -1,0 +1,392 @@
+// brep_topology.cpp — the topology half of check() (brep.hpp): every
+// MeshReport field except the self-intersections (definitions in
+// brep_check.cpp's header comment).
+//
+// Lean arrays, built once from the triangles (no HalfedgeMesh copy):
+//   - per face a flag byte (in range, usable in the topology, degenerate);
+//   - the halfedges of usable faces grouped by undirected edge (CSR, edges
+//     in (min, max) vertex order, halfedges ascending: the grouping of
+//     build_halfedges), by a counting sort on the lower endpoint and small
+//     sorts of each bucket by the upper one;
+//   - the corners (= outgoing halfedges) of usable faces grouped by vertex.
+// Fans are found per vertex: two corners at v are in one fan when their
+// faces share an edge at v, i.e. a neighbour w (a face with distinct
+// vertices has the edge {v, w} when it has both), so a small union-find
+// over the vertex's corners replaces one over all 3F corners.
+//
+// Threads: the exact degeneracy tests, the bucket sorts, the coordinate
+// sort, the fans and the vertices per component run over disjoint ranges,
+// each writing its own slots or counts merged in range order; face and
+// orientation union-finds, components and loops stay sequential. The
+// report is the same for any thread count.
+#include <algorithm>
+
+#include "brep_check_internal.hpp"
+#include "brep_internal.hpp"
+#include "parallel.hpp"
+
+namespace cmbg::detail {
+namespace {
+
+using Tri = std::array<std::uint32_t, 3>;
+
+/// Face flag bits.
+constexpr std::uint8_t kInRange = 1;     ///< every index < vertex count
+constexpr std::uint8_t kUsable = 2;      ///< in range and three distinct indices
+constexpr std::uint8_t kDegenerate = 4;  ///< zero area, exactly (is_degenerate)
+
+/// Edge flag bits.
+constexpr std::uint8_t kBoundary = 1;
+constexpr std::uint8_t kNonmanifold = 2;
+constexpr std::uint8_t kInconsistent = 4;
+constexpr std::uint8_t kTwisted = 8;  ///< closes an odd cycle of the orientation parity
+
+/// Appends x to a report list unless it is full.
+template <class T>
+void keep(std::vector<T>& list, const T& x) {
+    if (list.size() < kReportListed) list.push_back(x);
+}
+
+/// Start vertex of halfedge h.
+std::uint32_t source(const TriangleMesh& m, std::uint32_t h) { return m.triangles[h / 3][h % 3]; }
+/// End vertex of halfedge h.
+std::uint32_t target(const TriangleMesh& m, std::uint32_t h) {
+    return m.triangles[h / 3][h % 3 == 2 ? 0 : h % 3 + 1];
+}
+/// Upper endpoint of halfedge h.
+std::uint32_t upper(const TriangleMesh& m, std::uint32_t h) { return std::max(source(m, h), target(m, h)); }
+/// Per face: kInRange, kUsable, kDegenerate.
+std::vector<std::uint8_t> face_flags(const TriangleMesh& mesh, unsigned threads) {
+    std::vector<std::uint8_t> flags(mesh.triangles.size(), 0);
+    const std::size_t nv = mesh.vertices.size();
+    run_ranges(flags.size(), threads, [&](std::size_t lo, std::size_t hi) {
+        for (std::size_t f = lo; f < hi; ++f) {
+            const Tri& t = mesh.triangles[f];
+            const bool distinct = t[0] != t[1] && t[1] != t[2] && t[2] != t[0];
+            const bool in_range = t[0] < nv && t[1] < nv && t[2] < nv;
+            std::uint8_t b = in_range ? kInRange : 0;
+            if (in_range && distinct) b |= kUsable;
+            if (!distinct || (in_range && is_degenerate(mesh, static_cast<std::uint32_t>(f)))) b |= kDegenerate;
+            flags[f] = b;
+        }
+    });
+    return flags;
+}
+
+/// Halfedges of the usable faces grouped by edge (see the header comment).
+struct EdgeGroups {
+    std::vector<std::uint32_t> begin;      ///< per edge + 1
+    std::vector<std::uint32_t> halfedges;  ///< grouped, ascending within an edge
+    std::uint32_t count() const { return begin.empty() ? 0 : static_cast<std::uint32_t>(begin.size() - 1); }
+};
+
+EdgeGroups group_edges(const TriangleMesh& mesh, const std::vector<std::uint8_t>& flags, unsigned threads) {
+    const std::uint32_t nv = static_cast<std::uint32_t>(mesh.vertices.size());
+    const std::uint32_t nf = static_cast<std::uint32_t>(mesh.triangles.size());
+    std::vector<std::uint32_t> bucket(std::size_t{nv} + 1, 0);
+    for (std::uint32_t f = 0; f < nf; ++f) {
+        if (!(flags[f] & kUsable)) continue;
+        const Tri& t = mesh.triangles[f];
+        for (std::uint32_t i = 0; i < 3; ++i) ++bucket[std::min(t[i], t[i == 2 ? 0 : i + 1]) + 1];
+    }
+    for (std::size_t v = 0; v < nv; ++v) bucket[v + 1] += bucket[v];
+    EdgeGroups g;
+    g.halfedges.resize(bucket[nv]);
+    {
+        std::vector<std::uint32_t> fill(bucket.begin(), bucket.end() - 1);
+        for (std::uint32_t f = 0; f < nf; ++f) {
+            if (!(flags[f] & kUsable)) continue;
+            const Tri& t = mesh.triangles[f];
+            for (std::uint32_t i = 0; i < 3; ++i)
+                g.halfedges[fill[std::min(t[i], t[i == 2 ? 0 : i + 1])]++] = 3 * f + i;
+        }
+    }
+    // Each bucket by (upper endpoint, halfedge); a byte marks each edge's first halfedge.
+    std::vector<std::uint8_t> first(g.halfedges.size(), 0);
+    run_ranges(nv, threads, [&](std::size_t lo, std::size_t hi) {
+        for (std::size_t v = lo; v < hi; ++v) {
+            const auto b = g.halfedges.begin() + bucket[v], e = g.halfedges.begin() + bucket[v + 1];
+            std::sort(b, e, [&](std::uint32_t x, std::uint32_t y) {
+                const std::uint32_t ux = upper(mesh, x), uy = upper(mesh, y);
+                return ux != uy ? ux < uy : x < y;
+            });
+            for (auto it = b; it != e; ++it)
+                first[static_cast<std::size_t>(it - g.halfedges.begin())] =
+                    it == b || upper(mesh, *it) != upper(mesh, *(it - 1));
+        }
+    });
+    for (std::uint32_t k = 0; k < first.size(); ++k)
+        if (first[k]) g.begin.push_back(k);
+    if (!g.halfedges.empty()) g.begin.push_back(static_cast<std::uint32_t>(g.halfedges.size()));
+    return g;
+}
+
+/// Corners of the usable faces grouped by vertex, ascending: vertex v's are
+/// corners[begin[v] .. begin[v + 1]).
+void corners_by_vertex(const TriangleMesh& mesh, const std::vector<std::uint8_t>& flags,
+                       std::vector<std::uint32_t>& begin, std::vector<std::uint32_t>& corners) {
+    const std::uint32_t nv = static_cast<std::uint32_t>(mesh.vertices.size());
+    const std::uint32_t nf = static_cast<std::uint32_t>(mesh.triangles.size());
+    begin.assign(std::size_t{nv} + 1, 0);
+    for (std::uint32_t f = 0; f < nf; ++f)
+        if (flags[f] & kUsable)
+            for (std::uint32_t v : mesh.triangles[f]) ++begin[v + 1];
+    for (std::size_t v = 0; v < nv; ++v) begin[v + 1] += begin[v];
+    corners.assign(begin.back(), 0);
+    std::vector<std::uint32_t> fill(begin.begin(), begin.end() - 1);
+    for (std::uint32_t f = 0; f < nf; ++f)
+        if (flags[f] & kUsable)
+            for (std::uint32_t i = 0; i < 3; ++i) corners[fill[mesh.triangles[f][i]]++] = 3 * f + i;
+}
+
+/// Number of vertices equal in coordinates to a lower-indexed vertex: the
+/// coordinates' order keys are sorted as plain integers, in ranges on the
+/// threads, then merged.
+std::uint32_t count_coincident(const TriangleMesh& mesh, unsigned threads) {
+    struct Key {
+        std::uint64_t x, y, z;
+        bool operator<(const Key& o) const {
+            return x != o.x ? x < o.x : y != o.y ? y < o.y : z < o.z;
+        }
+        bool operator==(const Key& o) const { return x == o.x && y == o.y && z == o.z; }
+    };
+    const std::size_t n = mesh.vertices.size();
+    std::vector<Key> keys(n);
+    const std::size_t parts = std::max<std::size_t>(1, std::min<std::size_t>(threads, n));
+    run_ranges(parts, static_cast<unsigned>(parts), [&](std::size_t plo, std::size_t phi) {
+        for (std::size_t p = plo; p < phi; ++p) {
+            const std::size_t lo = n * p / parts, hi = n * (p + 1) / parts;
+            for (std::size_t i = lo; i < hi; ++i) {
+                const Point3& q = mesh.vertices[i];
+                keys[i] = {ordered_bits(q.x), ordered_bits(q.y), ordered_bits(q.z)};
+            }
+            std::sort(keys.begin() + static_cast<std::ptrdiff_t>(lo), keys.begin() + static_cast<std::ptrdiff_t>(hi));
+        }
+    });
+    for (std::size_t p = 1; p < parts; ++p)
+        std::inplace_merge(keys.begin(), keys.begin() + static_cast<std::ptrdiff_t>(n * p / parts),
+                           keys.begin() + static_cast<std::ptrdiff_t>(n * (p + 1) / parts));
+    std::uint32_t c = 0;
+    for (std::size_t i = 1; i < n; ++i)
+        if (keys[i] == keys[i - 1]) ++c;
+    return c;
+}
+
+/// Whether the corners star[b .. e) of vertex v form more than one fan
+/// (scratch: reused buffers).
+bool is_pinched(const TriangleMesh& mesh, const std::uint32_t* star, std::uint32_t d,
+                std::vector<std::pair<std::uint32_t, std::uint32_t>>& near,
+                std::vector<std::uint32_t>& parent) {
+    if (d < 2) return false;
+    near.clear();
+    for (std::uint32_t j = 0; j < d; ++j) {
+        const std::uint32_t c = star[j];
+        near.emplace_back(target(mesh, c), j);
+        near.emplace_back(source(mesh, c % 3 == 0 ? c + 2 : c - 1), j);  // previous halfedge's start
+    }
+    std::sort(near.begin(), near.end());
+    parent.resize(d);
+    for (std::uint32_t j = 0; j < d; ++j) parent[j] = j;
+    auto find = [&parent](std::uint32_t x) {
+        while (parent[x] != x) x = parent[x] = parent[parent[x]];
+        return x;
+    };
+    std::uint32_t fans = d;
+    for (std::size_t k = 1; k < near.size(); ++k) {
+        if (near[k].first != near[k - 1].first) continue;
+        const std::uint32_t a = find(near[k - 1].second), b = find(near[k].second);
+        if (a == b) continue;
+        parent[std::max(a, b)] = std::min(a, b);
+        --fans;
+    }
+    return fans > 1;
+}
+
+}  // namespace
+
+MeshReport check_topology(const TriangleMesh& mesh, unsigned threads) {
+    MeshReport rep;
+    threads = std::max(1u, threads);
+    const std::uint32_t nv = static_cast<std::uint32_t>(mesh.vertices.size());
+    const std::uint32_t nf = static_cast<std::uint32_t>(mesh.triangles.size());
+    rep.vertices = nv;
+    rep.triangles = nf;
+    rep.coincident_vertices = count_coincident(mesh, threads);
+
+    // Per triangle: validity, degeneracy, used vertices.
+    const std::vector<std::uint8_t> flags = face_flags(mesh, threads);
+    {
+        std::vector<std::uint8_t> used(nv, 0);
+        for (std::uint32_t f = 0; f < nf; ++f) {
+            if (!(flags[f] & kInRange)) {
+                ++rep.invalid_triangles;
+                continue;
+            }
+            for (std::uint32_t v : mesh.triangles[f]) used[v] = 1;
+            if (flags[f] & kDegenerate) {
+                ++rep.degenerate_triangles;
+                keep(rep.first_degenerate, f);
+            }
+        }
+        rep.unused_vertices = static_cast<std::uint32_t>(std::count(used.begin(), used.end(), 0));
+    }
+
+    // Per edge: valence, orientation; components through it.
+    const EdgeGroups eg = group_edges(mesh, flags, threads);
+    const std::uint32_t ne = eg.count();
+    rep.edges = ne;
+    UnionFind faces(nf);
+    std::vector<std::uint8_t> edge_flags(ne, 0);
+    {
+        ParityUnionFind flips(nf);  // orientability: which faces must flip to agree
+        for (std::uint32_t e = 0; e < ne; ++e) {
+            const std::uint32_t b = eg.begin[e], end = eg.begin[e + 1];
+            const std::uint32_t h0 = eg.halfedges[b];
+            const std::uint32_t v0 = source(mesh, h0), v1 = target(mesh, h0);
+            std::uint32_t forward = 0;
+            for (std::uint32_t k = b; k < end; ++k) {
+                const std::uint32_t h = eg.halfedges[k];
+                if (source(mesh, h) == v0) ++forward;
+                faces.unite(h0 / 3, h / 3);
+            }
+            const std::uint32_t valence = end - b;
+            std::uint8_t fl = 0;
+            if (valence == 2) {
+                const std::uint32_t h1 = eg.halfedges[b + 1];
+                const std::uint8_t same_direction = source(mesh, h1) == v0 ? 1 : 0;
+                if (!flips.unite(h0 / 3, h1 / 3, same_direction)) fl |= kTwisted;
+            }
+            if (valence == 1) {
+                fl |= kBoundary;
+                ++rep.boundary_edges;
+            }
+            if (valence > 2) {
+                fl |= kNonmanifold;
+                ++rep.nonmanifold_edges;
+                keep(rep.first_nonmanifold_edges, {std::min(v0, v1), std::max(v0, v1)});
+            }
+            if (valence >= 2 && 2 * forward != valence) {
+                fl |= kInconsistent;
+                ++rep.inconsistent_edges;
+            }
+            edge_flags[e] = fl;
+        }
+    }
+
+    // Pinched vertices: more than one fan among a vertex's corners.
+    std::vector<std::uint32_t> star_begin, star;
+    corners_by_vertex(mesh, flags, star_begin, star);
+    std::vector<std::uint8_t> vertex_pinched(nv, 0);
+    {
+        const std::size_t parts = std::max<std::size_t>(1, std::min<std::size_t>(threads, nv));
+        std::vector<std::vector<std::uint32_t>> first(parts);
+        std::vector<std::uint32_t> count(parts, 0);
+        run_ranges(parts, static_cast<unsigned>(parts), [&](std::size_t plo, std::size_t phi) {
+            std::vector<std::pair<std::uint32_t, std::uint32_t>> near;
+            std::vector<std::uint32_t> parent;
+            for (std::size_t p = plo; p < phi; ++p)
+                for (std::size_t v = nv * p / parts; v < nv * (p + 1) / parts; ++v) {
+                    if (!is_pinched(mesh, star.data() + star_begin[v], star_begin[v + 1] - star_begin[v],
+                                    near, parent))
+                        continue;
+                    vertex_pinched[v] = 1;
+                    ++count[p];
+                    keep(first[p], static_cast<std::uint32_t>(v));
+                }
+        });
+        for (std::size_t p = 0; p < parts; ++p) {
+            rep.pinched_vertices += count[p];
+            for (std::uint32_t v : first[p]) keep(rep.first_pinched, v);
+        }
+    }
+
+    // Components, ordered by their smallest face (a root is its smallest face).
+    std::vector<std::uint32_t> comp_of_face(nf, kNone);
+    for (std::uint32_t f = 0; f < nf; ++f) {
+        if (!(flags[f] & kUsable)) continue;
+        const std::uint32_t root = faces.find(f);
+        if (comp_of_face[root] == kNone) {
+            comp_of_face[root] = static_cast<std::uint32_t>(rep.components.size());
+            ComponentInfo c;
+            c.first_face = f;
+            c.closed = c.manifold = c.oriented = c.orientable = true;
+            rep.components.push_back(c);
+        }
+        comp_of_face[f] = comp_of_face[root];
+    }
+    const Point3 apex = volume_apex(mesh);
+    for (std::uint32_t f = 0; f < nf; ++f) {
+        if (!(flags[f] & kInRange)) continue;
+        const Tri& tri = mesh.triangles[f];
+        const double vol =
+            cone_volume(apex, mesh.vertices[tri[0]], mesh.vertices[tri[1]], mesh.vertices[tri[2]]);
+        rep.volume += vol;
+        if (!(flags[f] & kUsable)) continue;
+        ComponentInfo& c = rep.components[comp_of_face[f]];
+        ++c.faces;
+        c.volume += vol;
+    }
+    for (std::uint32_t e = 0; e < ne; ++e) {
+        ComponentInfo& c = rep.components[comp_of_face[eg.halfedges[eg.begin[e]] / 3]];
+        ++c.edges;
+        if (edge_flags[e] & kBoundary) c.closed = false;
+        if (edge_flags[e] & kNonmanifold) c.manifold = false;
+        if (edge_flags[e] & kInconsistent) c.oriented = false;
+        if (edge_flags[e] & kTwisted) c.orientable = false;
+    }
+    // Vertices per component: the distinct components among each vertex's
+    // corners, counted per range and summed.
+    {
+        const std::size_t nc = rep.components.size();
+        const std::size_t parts = std::max<std::size_t>(1, std::min<std::size_t>(threads, nv));
+        std::vector<std::vector<std::uint32_t>> vertices(parts, std::vector<std::uint32_t>(nc, 0));
+        std::vector<std::vector<std::uint8_t>> pinched(parts, std::vector<std::uint8_t>(nc, 0));
+        run_ranges(parts, static_cast<unsigned>(parts), [&](std::size_t plo, std::size_t phi) {
+            std::vector<std::uint32_t> scratch;
+            for (std::size_t p = plo; p < phi; ++p)
+                for (std::size_t v = nv * p / parts; v < nv * (p + 1) / parts; ++v) {
+                    scratch.clear();
+                    for (std::uint32_t k = star_begin[v]; k < star_begin[v + 1]; ++k)
+                        scratch.push_back(comp_of_face[star[k] / 3]);
+                    std::sort(scratch.begin(), scratch.end());
+                    scratch.erase(std::unique(scratch.begin(), scratch.end()), scratch.end());
+                    for (std::uint32_t c : scratch) {
+                        ++vertices[p][c];
+                        if (vertex_pinched[v]) pinched[p][c] = 1;
+                    }
+                }
+        });
+        for (std::size_t p = 0; p < parts; ++p)
+            for (std::size_t c = 0; c < nc; ++c) {
+                rep.components[c].vertices += vertices[p][c];
+                if (pinched[p][c]) rep.components[c].manifold = false;
+            }
+    }
+    for (ComponentInfo& c : rep.components) {
+        c.euler = static_cast<long long>(c.vertices) - static_cast<long long>(c.edges) +
+                  static_cast<long long>(c.faces);
+        if (!c.manifold) c.orientable = false;  // undefined across non-manifold edges
+        if (c.closed && c.manifold && c.orientable) c.genus = static_cast<int>((2 - c.euler) / 2);
+    }
+
+    // Boundary loops: boundary edges joined at shared vertices, ordered by first edge.
+    UnionFind loops(nv);
+    for (std::uint32_t e = 0; e < ne; ++e) {
+        if (!(edge_flags[e] & kBoundary)) continue;
+        const std::uint32_t h = eg.halfedges[eg.begin[e]];
+        loops.unite(source(mesh, h), target(mesh, h));
+    }
+    std::vector<std::uint32_t> loop_of_root(nv, kNone);
+    for (std::uint32_t e = 0; e < ne; ++e) {
+        if (!(edge_flags[e] & kBoundary)) continue;
+        const std::uint32_t root = loops.find(source(mesh, eg.halfedges[eg.begin[e]]));
+        if (loop_of_root[root] == kNone) {
+            loop_of_root[root] = static_cast<std::uint32_t>(rep.boundary_loops.size());
+            rep.boundary_loops.push_back(0);
+        }
+        ++rep.boundary_loops[loop_of_root[root]];
+    }
+    return rep;
+}
+
+}  // namespace cmbg::detail
