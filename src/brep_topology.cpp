@@ -202,36 +202,16 @@ bool is_pinched(const TriangleMesh& mesh, const std::uint32_t* star, std::uint32
     return fans > 1;
 }
 
-}  // namespace
-
-MeshReport check_topology(const TriangleMesh& mesh, unsigned threads) {
-    MeshReport rep;
-    threads = std::max(1u, threads);
+/// Per edge: valence and orientation; the components (faces joined through
+/// edges, ordered by their smallest face) with their edge counts and
+/// flags; the boundary loops. Returns each face's component (kNone for an
+/// unusable face). The edge arrays and union-finds live only here, so they
+/// are freed before the corners are grouped by vertex.
+std::vector<std::uint32_t> edge_pass(const TriangleMesh& mesh, const std::vector<std::uint8_t>& flags,
+                                     unsigned threads, MeshReport& rep) {
     const std::uint32_t nv = static_cast<std::uint32_t>(mesh.vertices.size());
     const std::uint32_t nf = static_cast<std::uint32_t>(mesh.triangles.size());
-    rep.vertices = nv;
-    rep.triangles = nf;
-    rep.coincident_vertices = count_coincident(mesh, threads);
-
-    // Per triangle: validity, degeneracy, used vertices.
-    const std::vector<std::uint8_t> flags = face_flags(mesh, threads);
-    {
-        std::vector<std::uint8_t> used(nv, 0);
-        for (std::uint32_t f = 0; f < nf; ++f) {
-            if (!(flags[f] & kInRange)) {
-                ++rep.invalid_triangles;
-                continue;
-            }
-            for (std::uint32_t v : mesh.triangles[f]) used[v] = 1;
-            if (flags[f] & kDegenerate) {
-                ++rep.degenerate_triangles;
-                keep(rep.first_degenerate, f);
-            }
-        }
-        rep.unused_vertices = static_cast<std::uint32_t>(std::count(used.begin(), used.end(), 0));
-    }
-
-    // Per edge: valence, orientation; components through it.
+    std::vector<std::uint32_t> comp_of_face(nf, kNone);
     const EdgeGroups eg = group_edges(mesh, flags, threads);
     const std::uint32_t ne = eg.count();
     rep.edges = ne;
@@ -273,6 +253,91 @@ MeshReport check_topology(const TriangleMesh& mesh, unsigned threads) {
         }
     }
 
+    // Components, ordered by their smallest face (a root is its smallest face).
+    for (std::uint32_t f = 0; f < nf; ++f) {
+        if (!(flags[f] & kUsable)) continue;
+        const std::uint32_t root = faces.find(f);
+        if (comp_of_face[root] == kNone) {
+            comp_of_face[root] = static_cast<std::uint32_t>(rep.components.size());
+            ComponentInfo c;
+            c.first_face = f;
+            c.closed = c.manifold = c.oriented = c.orientable = true;
+            rep.components.push_back(c);
+        }
+        comp_of_face[f] = comp_of_face[root];
+    }
+    for (std::uint32_t e = 0; e < ne; ++e) {
+        ComponentInfo& c = rep.components[comp_of_face[eg.halfedges[eg.begin[e]] / 3]];
+        ++c.edges;
+        if (edge_flags[e] & kBoundary) c.closed = false;
+        if (edge_flags[e] & kNonmanifold) c.manifold = false;
+        if (edge_flags[e] & kInconsistent) c.oriented = false;
+        if (edge_flags[e] & kTwisted) c.orientable = false;
+    }
+    // Boundary loops: boundary edges joined at shared vertices, ordered by first edge.
+    UnionFind loops(nv);
+    for (std::uint32_t e = 0; e < ne; ++e) {
+        if (!(edge_flags[e] & kBoundary)) continue;
+        const std::uint32_t h = eg.halfedges[eg.begin[e]];
+        loops.unite(source(mesh, h), target(mesh, h));
+    }
+    std::vector<std::uint32_t> loop_of_root(nv, kNone);
+    for (std::uint32_t e = 0; e < ne; ++e) {
+        if (!(edge_flags[e] & kBoundary)) continue;
+        const std::uint32_t root = loops.find(source(mesh, eg.halfedges[eg.begin[e]]));
+        if (loop_of_root[root] == kNone) {
+            loop_of_root[root] = static_cast<std::uint32_t>(rep.boundary_loops.size());
+            rep.boundary_loops.push_back(0);
+        }
+        ++rep.boundary_loops[loop_of_root[root]];
+    }
+    return comp_of_face;
+}
+
+}  // namespace
+
+MeshReport check_topology(const TriangleMesh& mesh, unsigned threads) {
+    MeshReport rep;
+    threads = std::max(1u, threads);
+    const std::uint32_t nv = static_cast<std::uint32_t>(mesh.vertices.size());
+    const std::uint32_t nf = static_cast<std::uint32_t>(mesh.triangles.size());
+    rep.vertices = nv;
+    rep.triangles = nf;
+    rep.coincident_vertices = count_coincident(mesh, threads);
+
+    // Per triangle: validity, degeneracy, used vertices.
+    const std::vector<std::uint8_t> flags = face_flags(mesh, threads);
+    {
+        std::vector<std::uint8_t> used(nv, 0);
+        for (std::uint32_t f = 0; f < nf; ++f) {
+            if (!(flags[f] & kInRange)) {
+                ++rep.invalid_triangles;
+                continue;
+            }
+            for (std::uint32_t v : mesh.triangles[f]) used[v] = 1;
+            if (flags[f] & kDegenerate) {
+                ++rep.degenerate_triangles;
+                keep(rep.first_degenerate, f);
+            }
+        }
+        rep.unused_vertices = static_cast<std::uint32_t>(std::count(used.begin(), used.end(), 0));
+    }
+
+    const std::vector<std::uint32_t> comp_of_face = edge_pass(mesh, flags, threads, rep);
+
+    const Point3 apex = volume_apex(mesh);
+    for (std::uint32_t f = 0; f < nf; ++f) {
+        if (!(flags[f] & kInRange)) continue;
+        const Tri& tri = mesh.triangles[f];
+        const double vol =
+            cone_volume(apex, mesh.vertices[tri[0]], mesh.vertices[tri[1]], mesh.vertices[tri[2]]);
+        rep.volume += vol;
+        if (!(flags[f] & kUsable)) continue;
+        ComponentInfo& c = rep.components[comp_of_face[f]];
+        ++c.faces;
+        c.volume += vol;
+    }
+
     // Pinched vertices: more than one fan among a vertex's corners.
     std::vector<std::uint32_t> star_begin, star;
     corners_by_vertex(mesh, flags, star_begin, star);
@@ -300,40 +365,6 @@ MeshReport check_topology(const TriangleMesh& mesh, unsigned threads) {
         }
     }
 
-    // Components, ordered by their smallest face (a root is its smallest face).
-    std::vector<std::uint32_t> comp_of_face(nf, kNone);
-    for (std::uint32_t f = 0; f < nf; ++f) {
-        if (!(flags[f] & kUsable)) continue;
-        const std::uint32_t root = faces.find(f);
-        if (comp_of_face[root] == kNone) {
-            comp_of_face[root] = static_cast<std::uint32_t>(rep.components.size());
-            ComponentInfo c;
-            c.first_face = f;
-            c.closed = c.manifold = c.oriented = c.orientable = true;
-            rep.components.push_back(c);
-        }
-        comp_of_face[f] = comp_of_face[root];
-    }
-    const Point3 apex = volume_apex(mesh);
-    for (std::uint32_t f = 0; f < nf; ++f) {
-        if (!(flags[f] & kInRange)) continue;
-        const Tri& tri = mesh.triangles[f];
-        const double vol =
-            cone_volume(apex, mesh.vertices[tri[0]], mesh.vertices[tri[1]], mesh.vertices[tri[2]]);
-        rep.volume += vol;
-        if (!(flags[f] & kUsable)) continue;
-        ComponentInfo& c = rep.components[comp_of_face[f]];
-        ++c.faces;
-        c.volume += vol;
-    }
-    for (std::uint32_t e = 0; e < ne; ++e) {
-        ComponentInfo& c = rep.components[comp_of_face[eg.halfedges[eg.begin[e]] / 3]];
-        ++c.edges;
-        if (edge_flags[e] & kBoundary) c.closed = false;
-        if (edge_flags[e] & kNonmanifold) c.manifold = false;
-        if (edge_flags[e] & kInconsistent) c.oriented = false;
-        if (edge_flags[e] & kTwisted) c.orientable = false;
-    }
     // Vertices per component: the distinct components among each vertex's
     // corners, counted per range and summed.
     {
@@ -369,23 +400,6 @@ MeshReport check_topology(const TriangleMesh& mesh, unsigned threads) {
         if (c.closed && c.manifold && c.orientable) c.genus = static_cast<int>((2 - c.euler) / 2);
     }
 
-    // Boundary loops: boundary edges joined at shared vertices, ordered by first edge.
-    UnionFind loops(nv);
-    for (std::uint32_t e = 0; e < ne; ++e) {
-        if (!(edge_flags[e] & kBoundary)) continue;
-        const std::uint32_t h = eg.halfedges[eg.begin[e]];
-        loops.unite(source(mesh, h), target(mesh, h));
-    }
-    std::vector<std::uint32_t> loop_of_root(nv, kNone);
-    for (std::uint32_t e = 0; e < ne; ++e) {
-        if (!(edge_flags[e] & kBoundary)) continue;
-        const std::uint32_t root = loops.find(source(mesh, eg.halfedges[eg.begin[e]]));
-        if (loop_of_root[root] == kNone) {
-            loop_of_root[root] = static_cast<std::uint32_t>(rep.boundary_loops.size());
-            rep.boundary_loops.push_back(0);
-        }
-        ++rep.boundary_loops[loop_of_root[root]];
-    }
     return rep;
 }
 
