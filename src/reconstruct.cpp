@@ -90,10 +90,6 @@ Error prepare_slice(Slice& slice, int index, const ReconstructOptions& options,
 /// more per chunk means fewer barriers (idle threads) but more memory.
 constexpr std::size_t kChunkPerThread = 6;
 
-/// Whether the topology check runs beside the self-intersection test (one
-/// thread against the test's threads) rather than before it on all threads.
-constexpr bool kCheckBeside = true;
-
 /// Frees what a slice's two slabs needed, keeping only its subdivided
 /// points for the assembly; the input contours go too (polygons hold copies
 /// and nothing downstream reads them).
@@ -258,7 +254,9 @@ Result<Reconstruction> reconstruct(Stack stack, const ReconstructOptions& option
     // (it moves no point and keeps the triangles' order; shared corners are
     // equal coordinates), so it runs beside on the unrepaired mesh and its
     // pair blocks go to whichever thread is free. Each task writes only its
-    // own result: the same report for any thread count.
+    // own result: the same report for any thread count. Beside the test the
+    // topology check takes one thread (its lean arrays, brep_topology.cpp,
+    // add little to the test's peak); alone it takes all of them.
     t0 = Clock::now();
     TriangleMesh repaired;
     bool was_repaired = false;
@@ -273,7 +271,7 @@ Result<Reconstruction> reconstruct(Stack stack, const ReconstructOptions& option
         was_repaired = true;
     };
     SelfIntersectionReport si;
-    const bool beside = options.self_intersections && threads > 1 && kCheckBeside;
+    const bool beside = options.self_intersections && threads > 1;
     if (beside) {
         detail::parallel_for(2, 2, [&](std::size_t task) {
             if (task == 0) check_and_repair(1);
