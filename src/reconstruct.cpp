@@ -278,8 +278,10 @@ Result<Reconstruction> reconstruct(Stack stack, const ReconstructOptions& option
             else si = detail::find_self_intersections(mesh, threads);
         });
     } else {
-        check_and_repair(threads);
+        // The test first: the topology's arrays then reuse the heap the
+        // test freed instead of leaving it fragmented under the test's peak.
         if (options.self_intersections) si = detail::find_self_intersections(mesh, threads);
+        check_and_repair(threads);
     }
     if (options.self_intersections) report.mesh.self_intersections = std::move(si);
     if (was_repaired) mesh = std::move(repaired);

@@ -28,9 +28,11 @@
 //     vertices, joined by plane i's surviving flat triangles, with roots
 //     marked by surviving lateral triangles' vertices, decides step 2 per
 //     plane; it also finds slice i's used vertices for step 3.
-// Every task writes only its own slots (a plane writes the flags of its
-// flat triangles, a slab those of its lateral ones), so the mesh is the
-// same bytes for any thread count, and the same as whole-mesh steps.
+// The flags and union-find live in flat arrays over all triangles and
+// vertices (few allocations per task); every task writes only its own
+// slots (a plane the flags of its flat triangles and its slice's vertex
+// entries, a slab those of its lateral triangles), so the mesh is the same
+// bytes for any thread count, and the same as the whole-mesh steps.
 // Cost: per slab and plane a sort of its triangles' keys, O(T log(T / n))
 // in all, and O(V + T) for the rest.
 #include <algorithm>
@@ -44,11 +46,21 @@ namespace {
 
 using Tri = std::array<std::uint32_t, 3>;
 
-/// One slab's triangles by class (positions in its triangle list,
-/// ascending), and which of them are gone.
-struct SlabParts {
-    std::vector<std::uint32_t> lower, upper, lateral;
-    std::vector<std::uint8_t> gone;  ///< per triangle; lateral: step 1 of its slab, flat: its plane
+/// Triangle classes (see the header comment).
+constexpr std::uint8_t kLower = 0, kUpper = 1, kLateral = 2;
+
+/// The assembly's flat arrays over all triangles (global index = place in
+/// the slabs' concatenation) and all slice vertices, so that the tasks
+/// allocate little: each task writes only its own slots.
+struct Soup {
+    const std::vector<std::vector<Tri>>& slabs;
+    const std::vector<std::uint32_t>& slice_begin;  ///< per slice + 1: first global vertex id
+    std::vector<std::uint32_t> tri_begin;           ///< per slab + 1: first global triangle index
+    std::vector<std::uint8_t> cls;                  ///< per triangle: kLower, kUpper, kLateral
+    std::vector<std::uint8_t> gone;                 ///< per triangle: cancelled or flat
+    std::vector<std::uint32_t> parent;              ///< per vertex: union-find of its plane
+    std::vector<std::uint8_t> lateral;              ///< per vertex root: reached by a lateral triangle
+    std::vector<std::uint32_t> rank;                ///< per vertex: rank among its slice's used ones, or kNone
 };
 
 /// The order key of a triangle for pairing: its sorted vertices, its
@@ -56,7 +68,7 @@ struct SlabParts {
 struct PairKey {
     std::uint32_t a, b, c;  ///< a < b < c (or equal for repeated indices)
     std::uint32_t odd;      ///< 1 when, smallest first, the other two descend
-    std::uint32_t order;    ///< index into the list being cancelled
+    std::uint32_t order;    ///< global triangle index
 
     bool operator<(const PairKey& o) const {
         if (a != o.a) return a < o.a;
@@ -77,12 +89,10 @@ PairKey pair_key(Tri t, std::uint32_t order) {
     return {t[0], std::min(t[1], t[2]), std::max(t[1], t[2]), t[1] > t[2] ? 1u : 0u, order};
 }
 
-/// Cancels opposite pairs among count triangles given in concatenation
-/// order: tri(j) is the j-th, kill(j) removes it. Returns the pair count.
-template <class TriAt, class Kill>
-std::uint64_t cancel_pairs(std::size_t count, TriAt tri, Kill kill, std::vector<PairKey>& keys) {
-    keys.clear();
-    for (std::uint32_t j = 0; j < count; ++j) keys.push_back(pair_key(tri(j), j));
+/// Cancels opposite pairs among the keyed triangles (order = global
+/// index, so index order is concatenation order), marking them in gone.
+/// Returns the pair count.
+std::uint64_t cancel_pairs(std::vector<PairKey>& keys, std::vector<std::uint8_t>& gone) {
     std::sort(keys.begin(), keys.end());
     std::uint64_t pairs = 0;
     for (std::size_t i = 0; i < keys.size();) {
@@ -91,8 +101,8 @@ std::uint64_t cancel_pairs(std::size_t count, TriAt tri, Kill kill, std::vector<
         while (mid < j && !keys[mid].odd) ++mid;
         const std::size_t cancel = std::min(mid - i, j - mid);
         for (std::size_t k = 0; k < cancel; ++k) {
-            kill(keys[i + k].order);
-            kill(keys[mid + k].order);
+            gone[keys[i + k].order] = 1;
+            gone[keys[mid + k].order] = 1;
         }
         pairs += cancel;
         i = j;
@@ -100,83 +110,81 @@ std::uint64_t cancel_pairs(std::size_t count, TriAt tri, Kill kill, std::vector<
     return pairs;
 }
 
-/// Step 1 for slab k's lateral triangles, after sorting its triangles into
-/// classes (split = slice_begin[k]: ids below it are in slice k - 1).
-std::uint64_t classify_and_cancel(const std::vector<Tri>& tris, std::uint32_t split, SlabParts& p) {
-    p.gone.assign(tris.size(), 0);
+/// Step 1 for slab k's lateral triangles, after classifying its
+/// triangles (ids below slice_begin[k] are in slice k - 1).
+std::uint64_t classify_and_cancel(Soup& s, std::size_t k) {
+    const std::vector<Tri>& tris = s.slabs[k];
+    const std::uint32_t split = s.slice_begin[k], base = s.tri_begin[k];
+    std::vector<PairKey> keys;
     for (std::uint32_t j = 0; j < tris.size(); ++j) {
         const Tri& t = tris[j];
         const int below = (t[0] < split) + (t[1] < split) + (t[2] < split);
-        (below == 3 ? p.lower : below == 0 ? p.upper : p.lateral).push_back(j);
+        s.cls[base + j] = below == 3 ? kLower : below == 0 ? kUpper : kLateral;
+        if (s.cls[base + j] == kLateral) keys.push_back(pair_key(t, base + j));
     }
-    std::vector<PairKey> keys;
-    return cancel_pairs(
-        p.lateral.size(), [&](std::uint32_t j) { return tris[p.lateral[j]]; },
-        [&](std::uint32_t j) { p.gone[p.lateral[j]] = 1; }, keys);
+    return cancel_pairs(keys, s.gone);
 }
 
-/// Steps 1 and 2 for plane i (slice i's vertices are [first, end)), between
-/// slab i (below: its upper triangles) and slab i + 1 (above: its lower
-/// ones), then slice i's used vertices: rank[v - first] is the rank of a
-/// used vertex among them, kNone when unused. Returns (pairs, flat removed).
-std::pair<std::uint64_t, std::uint64_t> settle_plane(const std::vector<Tri>& below_tris,
-                                                     SlabParts& below,
-                                                     const std::vector<Tri>& above_tris,
-                                                     SlabParts& above, std::uint32_t first,
-                                                     std::uint32_t end, std::uint32_t* rank) {
-    const std::size_t nb = below.upper.size(), na = above.lower.size();
-    auto tri = [&](std::uint32_t j) -> const Tri& {
-        return j < nb ? below_tris[below.upper[j]] : above_tris[above.lower[j - nb]];
-    };
-    auto gone = [&](std::uint32_t j) -> std::uint8_t& {
-        return j < nb ? below.gone[below.upper[j]] : above.gone[above.lower[j - nb]];
-    };
+/// Calls f(global index, triangle) for plane i's flat triangles in
+/// concatenation order: slab i's upper ones, then slab i + 1's lower ones.
+template <class F>
+void for_flat(const Soup& s, std::size_t i, F f) {
+    for (std::size_t k = i; k <= i + 1; ++k) {
+        const std::uint8_t want = k == i ? kUpper : kLower;
+        const std::vector<Tri>& tris = s.slabs[k];
+        for (std::uint32_t j = 0; j < tris.size(); ++j)
+            if (s.cls[s.tri_begin[k] + j] == want) f(s.tri_begin[k] + j, tris[j]);
+    }
+}
+
+/// Steps 1 and 2 for plane i, then slice i's used vertices and their
+/// ranks. Returns (pairs, flat triangles removed).
+std::pair<std::uint64_t, std::uint64_t> settle_plane(Soup& s, std::size_t i) {
     std::vector<PairKey> keys;
-    const std::uint64_t pairs = cancel_pairs(nb + na, tri, [&](std::uint32_t j) { gone(j) = 1; }, keys);
+    for_flat(s, i, [&](std::uint32_t g, const Tri& t) { keys.push_back(pair_key(t, g)); });
+    const std::uint64_t pairs = cancel_pairs(keys, s.gone);
+    std::vector<PairKey>().swap(keys);
 
     // Union-find over the slice's vertices through the surviving flat triangles.
-    const std::uint32_t m = end - first;
-    std::vector<std::uint32_t> parent(m);
-    for (std::uint32_t v = 0; v < m; ++v) parent[v] = v;
-    auto find = [&parent](std::uint32_t v) {
+    const std::uint32_t first = s.slice_begin[i], end = s.slice_begin[i + 1];
+    std::uint32_t* parent = s.parent.data();
+    for (std::uint32_t v = first; v < end; ++v) parent[v] = v;
+    auto find = [parent](std::uint32_t v) {
         while (parent[v] != v) v = parent[v] = parent[parent[v]];  // path halving
         return v;
     };
-    for (std::uint32_t j = 0; j < nb + na; ++j) {
-        if (gone(j)) continue;
-        const Tri& t = tri(j);
-        const std::uint32_t r = find(t[0] - first);
-        parent[find(t[1] - first)] = r;
-        parent[find(t[2] - first)] = r;
-    }
-    // Roots reached by a surviving lateral triangle; kNone in rank marks them.
-    std::vector<std::uint8_t> lateral(m, 0);
-    auto mark = [&](const std::vector<Tri>& tris, const SlabParts& p) {
-        for (std::uint32_t j : p.lateral) {
-            if (p.gone[j]) continue;
+    for_flat(s, i, [&](std::uint32_t g, const Tri& t) {
+        if (s.gone[g]) return;
+        const std::uint32_t r = find(t[0]);
+        parent[find(t[1])] = r;
+        parent[find(t[2])] = r;
+    });
+    // Roots reached by a surviving lateral triangle of slab i or i + 1.
+    for (std::size_t k = i; k <= i + 1; ++k) {
+        const std::vector<Tri>& tris = s.slabs[k];
+        for (std::uint32_t j = 0; j < tris.size(); ++j) {
+            const std::uint32_t g = s.tri_begin[k] + j;
+            if (s.cls[g] != kLateral || s.gone[g]) continue;
             for (std::uint32_t v : tris[j])
                 if (v >= first && v < end) {
-                    lateral[find(v - first)] = 1;
-                    rank[v - first] = 0;  // used
+                    s.lateral[find(v)] = 1;
+                    s.rank[v] = 0;  // used
                 }
         }
-    };
-    mark(below_tris, below);
-    mark(above_tris, above);
-    std::uint64_t flat = 0;
-    for (std::uint32_t j = 0; j < nb + na; ++j) {
-        if (gone(j)) continue;
-        const Tri& t = tri(j);
-        if (!lateral[find(t[0] - first)]) {
-            gone(j) = 1;
-            ++flat;
-            continue;
-        }
-        for (std::uint32_t v : t) rank[v - first] = 0;
     }
+    std::uint64_t flat = 0;
+    for_flat(s, i, [&](std::uint32_t g, const Tri& t) {
+        if (s.gone[g]) return;
+        if (!s.lateral[find(t[0])]) {
+            s.gone[g] = 1;
+            ++flat;
+            return;
+        }
+        for (std::uint32_t v : t) s.rank[v] = 0;
+    });
     std::uint32_t used = 0;
-    for (std::uint32_t v = 0; v < m; ++v)
-        if (rank[v] != kNone) rank[v] = used++;
+    for (std::uint32_t v = first; v < end; ++v)
+        if (s.rank[v] != kNone) s.rank[v] = used++;
     return {pairs, flat};
 }
 
@@ -192,37 +200,41 @@ AssemblyCounts assemble_slabs(std::vector<std::vector<Tri>>& slab_tris,
         slice_begin[i + 1] = slice_begin[i] + static_cast<std::uint32_t>(points[i].size());
     AssemblyCounts counts;
     mesh = TriangleMesh{};
+    Soup s{slab_tris, slice_begin, std::vector<std::uint32_t>(n + 2, 0), {}, {}, {}, {}, {}};
+    for (std::size_t k = 0; k <= n; ++k)
+        s.tri_begin[k + 1] = s.tri_begin[k] + static_cast<std::uint32_t>(slab_tris[k].size());
+    s.cls.assign(s.tri_begin[n + 1], 0);
+    s.gone.assign(s.tri_begin[n + 1], 0);
+    s.parent.assign(slice_begin[n], 0);
+    s.lateral.assign(slice_begin[n], 0);
+    s.rank.assign(slice_begin[n], kNone);
 
-    // Step 1 on the lateral triangles, per slab.
-    std::vector<SlabParts> parts(n + 1);
+    // Step 1 on the lateral triangles, per slab; steps 1 and 2 on the flat
+    // ones and the used vertices, per plane.
     std::vector<std::uint64_t> lateral_pairs(n + 1, 0);
-    parallel_for(n + 1, threads, [&](std::size_t k) {
-        lateral_pairs[k] = classify_and_cancel(slab_tris[k], slice_begin[k], parts[k]);
-    });
-    // Steps 1 and 2 on the flat triangles, and the used vertices, per plane.
-    std::vector<std::uint32_t> rank(slice_begin[n], kNone);  // per global id: rank in its slice
+    parallel_for(n + 1, threads, [&](std::size_t k) { lateral_pairs[k] = classify_and_cancel(s, k); });
     std::vector<std::pair<std::uint64_t, std::uint64_t>> plane(n);
-    parallel_for(n, threads, [&](std::size_t i) {
-        plane[i] = settle_plane(slab_tris[i], parts[i], slab_tris[i + 1], parts[i + 1],
-                                slice_begin[i], slice_begin[i + 1], rank.data() + slice_begin[i]);
-    });
+    parallel_for(n, threads, [&](std::size_t i) { plane[i] = settle_plane(s, i); });
     for (std::uint64_t p : lateral_pairs) counts.cancelled_caps += p;
     for (const auto& p : plane) {
         counts.cancelled_caps += p.first;
         counts.flat_triangles += p.second;
     }
+    std::vector<std::uint32_t>().swap(s.parent);
+    std::vector<std::uint8_t>().swap(s.lateral);
+    std::vector<std::uint8_t>().swap(s.cls);
 
     // Step 3: vertex and triangle offsets by prefix sums, then per slice
     // and per slab copies into their own ranges.
     std::vector<std::uint32_t> vertex_first(n + 1, 0), tri_first(n + 2, 0);
     for (std::size_t i = 0; i < n; ++i) {
         std::uint32_t used = 0;
-        for (std::uint32_t g = slice_begin[i]; g < slice_begin[i + 1]; ++g) used += rank[g] != kNone;
+        for (std::uint32_t g = slice_begin[i]; g < slice_begin[i + 1]; ++g) used += s.rank[g] != kNone;
         vertex_first[i + 1] = vertex_first[i] + used;
     }
     for (std::size_t k = 0; k <= n; ++k)
-        tri_first[k + 1] = tri_first[k] + static_cast<std::uint32_t>(
-            std::count(parts[k].gone.begin(), parts[k].gone.end(), std::uint8_t{0}));
+        tri_first[k + 1] = tri_first[k] + static_cast<std::uint32_t>(std::count(
+            s.gone.begin() + s.tri_begin[k], s.gone.begin() + s.tri_begin[k + 1], std::uint8_t{0}));
     if (tri_first[n + 1] == 0) return counts;
     mesh.vertices.resize(vertex_first[n]);
     mesh.triangles.resize(tri_first[n + 1]);
@@ -230,7 +242,7 @@ AssemblyCounts assemble_slabs(std::vector<std::vector<Tri>>& slab_tris,
         if (task < n) {  // slice task: its used vertices
             const std::vector<Point2>& pts = points[task];
             for (std::uint32_t v = 0; v < pts.size(); ++v) {
-                const std::uint32_t r = rank[slice_begin[task] + v];
+                const std::uint32_t r = s.rank[slice_begin[task] + v];
                 if (r != kNone) mesh.vertices[vertex_first[task] + r] = {pts[v].x, pts[v].y, z[task]};
             }
             return;
@@ -238,12 +250,11 @@ AssemblyCounts assemble_slabs(std::vector<std::vector<Tri>>& slab_tris,
         const std::size_t k = task - n;  // slab task: its surviving triangles, renumbered
         const std::vector<Tri>& tris = slab_tris[k];
         const std::uint32_t split = slice_begin[k];
-        auto id = [&](std::uint32_t g) {
-            return vertex_first[g < split ? k - 1 : k] + rank[g];
-        };
+        auto id = [&](std::uint32_t g) { return vertex_first[g < split ? k - 1 : k] + s.rank[g]; };
         std::uint32_t w = tri_first[k];
         for (std::uint32_t j = 0; j < tris.size(); ++j)
-            if (!parts[k].gone[j]) mesh.triangles[w++] = {id(tris[j][0]), id(tris[j][1]), id(tris[j][2])};
+            if (!s.gone[s.tri_begin[k] + j])
+                mesh.triangles[w++] = {id(tris[j][0]), id(tris[j][1]), id(tris[j][2])};
         assert(w == tri_first[k + 1]);
     });
     return counts;
