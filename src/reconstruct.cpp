@@ -252,37 +252,29 @@ Result<Reconstruction> reconstruct(Stack stack, const ReconstructOptions& option
     // check runs first and the repair (on a copy, then the check again) only
     // when needed. The self-intersection test does not depend on the repair
     // (it moves no point and keeps the triangles' order; shared corners are
-    // equal coordinates), so it runs beside on the unrepaired mesh and its
-    // pair blocks go to whichever thread is free. Each task writes only its
-    // own result: the same report for any thread count. Beside the test the
-    // topology check takes one thread (its lean arrays, brep_topology.cpp,
-    // add little to the test's peak); alone it takes all of them.
+    // equal coordinates), so it runs on the unrepaired mesh. The two run one
+    // after the other, each on all threads: beside each other their arrays
+    // added up (the 2-thread peak was 587 MB at syn1 against 392 at one
+    // thread), and the lean topology pass (brep_topology.cpp) is short. The
+    // test goes first, so the topology's arrays reuse the heap it freed
+    // instead of leaving it fragmented under the test's peak. Each writes
+    // only its own result: the same report for any thread count.
     t0 = Clock::now();
     TriangleMesh repaired;
     bool was_repaired = false;
-    auto check_and_repair = [&](unsigned topology_threads) {
-        report.mesh = detail::check_topology(mesh, topology_threads);
+    auto check_and_repair = [&]() {
+        report.mesh = detail::check_topology(mesh, threads);
         if (!options.repair_pinches ||
             (report.mesh.nonmanifold_edges == 0 && report.mesh.pinched_vertices == 0))
             return;
         repaired = mesh;
         report.pinch_repairs = repair_pinches(repaired);
-        report.mesh = detail::check_topology(repaired, topology_threads);
+        report.mesh = detail::check_topology(repaired, threads);
         was_repaired = true;
     };
     SelfIntersectionReport si;
-    const bool beside = options.self_intersections && threads > 1;
-    if (beside) {
-        detail::parallel_for(2, 2, [&](std::size_t task) {
-            if (task == 0) check_and_repair(1);
-            else si = detail::find_self_intersections(mesh, threads);
-        });
-    } else {
-        // The test first: the topology's arrays then reuse the heap the
-        // test freed instead of leaving it fragmented under the test's peak.
-        if (options.self_intersections) si = detail::find_self_intersections(mesh, threads);
-        check_and_repair(threads);
-    }
+    if (options.self_intersections) si = detail::find_self_intersections(mesh, threads);
+    check_and_repair();
     if (options.self_intersections) report.mesh.self_intersections = std::move(si);
     if (was_repaired) mesh = std::move(repaired);
     report.seconds_check = since(t0);
