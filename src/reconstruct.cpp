@@ -12,6 +12,7 @@
 #include "cmbg/repair.hpp"
 #include "parallel.hpp"
 #include "reconstruct_internal.hpp"
+#include "reconstruct_planes.hpp"
 #include "validate_internal.hpp"
 
 namespace cmbg {
@@ -251,6 +252,8 @@ Result<Reconstruction> reconstruct(Stack stack, const ReconstructOptions& option
     std::vector<Error> slice_errors(n);
     report.slabs.assign(n + 1, SlabReport{});
     std::vector<std::vector<Tri>> slab_tris(n + 1);
+    std::vector<detail::SlabBuild> slab_calls(n + 1);  // per call, until both planes are settled
+    std::size_t next_plane = 0;  // slice planes below it are settled (settle_plane)
     std::vector<Error> slab_errors(n + 1);
     std::vector<double> task_seconds(n + n + 1, 0.0);  // prepare i, then slab k at n + k
     bool slab_failed = false;
@@ -267,7 +270,7 @@ Result<Reconstruction> reconstruct(Stack stack, const ReconstructOptions& option
                 const detail::PreparedSlice* lo = k > 0 ? &slices[k - 1] : nullptr;
                 const detail::PreparedSlice* hi = k < n ? &slices[k] : nullptr;
                 slab_errors[k] = detail::run_slab(lo, hi, static_cast<int>(k) - 1, options,
-                                                  report.slabs[k], slab_tris[k]);
+                                                  report.slabs[k], slab_calls[k]);
                 task_seconds[n + k] = since(ts);
                 return;
             }
@@ -291,10 +294,25 @@ Result<Reconstruction> reconstruct(Stack stack, const ReconstructOptions& option
             slices[i].mesh_offset = offset;
             offset += static_cast<std::uint32_t>(slices[i].conforming.sub.points.size());
         }
-        // Slabs up to sb - 1 are done: slices below sb - 1 are not needed
-        // again (slice sb - 1 still is, by slab sb), nor any once a slab failed.
-        const std::size_t done = slab_failed ? pb : (sb == 0 ? 0 : sb - 1);
-        for (std::size_t i = sa == 0 ? 0 : sa - 1; i < std::min(done, n); ++i)
+        // Plane p (slice p) joins slab p (below) and slab p + 1 (above): once
+        // both are done, their contacts in the plane are settled, in plane
+        // order (a plane may rebuild both its slabs), on this thread; then
+        // slab p is final. Same result for any chunking, hence thread count.
+        for (; !slab_failed && next_plane < n && next_plane + 1 < sb; ++next_plane) {
+            const std::size_t p = next_plane;
+            detail::settle_plane(p > 0 ? &slices[p - 1] : nullptr, &slices[p],
+                                 p + 1 < n ? &slices[p + 1] : nullptr, options, report.slabs[p],
+                                 slab_calls[p], report.slabs[p + 1], slab_calls[p + 1]);
+            detail::flatten(slab_calls[p], slab_tris[p]);
+        }
+        if (next_plane == n && sb == n + 1) detail::flatten(slab_calls[n], slab_tris[n]);
+        // Slabs up to sb - 1 are done and planes below next_plane settled:
+        // slice i is needed by slabs i, i + 1 and planes i - 1 .. i + 1, so
+        // slices below min(sb, next_plane) - 1 are not needed again (below
+        // sb - 1 once every plane is settled), nor any once a slab failed.
+        const std::size_t settled = next_plane == n ? sb : std::min(sb, next_plane);
+        const std::size_t done = slab_failed ? pb : (settled == 0 ? 0 : settled - 1);
+        for (std::size_t i = sa < 2 ? 0 : sa - 2; i < std::min(done, n); ++i)
             if (points[i].empty())
                 drop_slice(slices[i], stack.slices[i], points[i]);
     }

@@ -52,6 +52,9 @@ Box3z triangle_box(const TriangleMesh& mesh, std::uint32_t t) {
 /// Whether the z ranges of two boxes meet (closed).
 bool z_meet(const Box3z& a, const Box3z& b) { return !(a.zhi < b.zlo || b.zhi < a.zlo); }
 
+/// Whether a triangle with this box lies in one z plane.
+bool flat(const Box3z& b) { return b.zlo == b.zhi; }
+
 /// Whether triangle u is triangle t with the opposite orientation (same
 /// vertex ids): a pair the assembly cancels.
 bool opposite_twins(const TriangleMesh& mesh, std::uint32_t t, std::uint32_t u) {
@@ -78,7 +81,7 @@ struct Hit {
 }  // namespace
 
 CallCrossings find_call_crossings(const TriangleMesh& mesh, const std::vector<std::uint32_t>& call_of,
-                                  std::uint32_t call_count) {
+                                  std::uint32_t call_count, const CrossingFilter& filter) {
     CallCrossings out;
     const std::uint32_t n = static_cast<std::uint32_t>(mesh.triangles.size());
     std::vector<Box3z> tri_box(n);
@@ -103,6 +106,7 @@ CallCrossings find_call_crossings(const TriangleMesh& mesh, const std::vector<st
     bool any = false;
     for (const Pair& p : candidate_pairs(xy, xy)) {
         if (p.first >= p.second || !z_meet(call_box[p.first], call_box[p.second])) continue;
+        if (filter.side && (*filter.side)[p.first] == (*filter.side)[p.second]) continue;
         partners[p.first].push_back(p.second);
         partners[p.second].push_back(p.first);
         any = true;
@@ -133,7 +137,9 @@ CallCrossings find_call_crossings(const TriangleMesh& mesh, const std::vector<st
         for (std::uint32_t c = 0; c < call_count; ++c)
             if (partners[c].empty()) xy[c] = Box2{};
         for (const Pair& p : candidate_pairs(tri_xy, xy))
-            if (p.second != call_of[p.first]) hit(p.first, p.second);
+            if (p.second != call_of[p.first] &&
+                (!filter.side || (*filter.side)[p.second] != (*filter.side)[call_of[p.first]]))
+                hit(p.first, p.second);
     }
     std::sort(hits.begin(), hits.end());
     // 3. per pair of calls, triangles against triangles, then the exact test.
@@ -161,6 +167,7 @@ CallCrossings find_call_crossings(const TriangleMesh& mesh, const std::vector<st
         for (const Pair& q : candidate_pairs(boxes[0], boxes[1])) {
             const std::uint32_t t = list[0][q.first], u = list[1][q.second];
             if (!z_meet(tri_box[t], tri_box[u]) || opposite_twins(mesh, t, u)) continue;
+            if (filter.skip_flat_pairs && flat(tri_box[t]) && flat(tri_box[u])) continue;
             if (!usable(t) || !usable(u)) continue;
             ++out.tested_pairs;
             if (!triangles_intersect(mesh, t, u)) continue;

@@ -21,6 +21,17 @@ struct CallCrossings {
     std::uint64_t crossing_pairs = 0;  ///< of those, the ones that intersect
 };
 
+/// Which pairs find_call_crossings considers (default: every pair of calls).
+struct CrossingFilter {
+    /// When non-null, the side (0 or 1) of every call: only calls of
+    /// different sides are paired (the two slabs of one plane, settle_plane).
+    const std::vector<std::uint8_t>* side = nullptr;
+    /// Skip pairs of two triangles that both lie in one z plane: caps of
+    /// one region from both slabs, which the assembly cancels or removes
+    /// as flat parts.
+    bool skip_flat_pairs = false;
+};
+
 /// The pairs of calls of one slab whose triangles intersect beyond shared
 /// corners and edges (triangles_intersect, exact). mesh holds the slab's
 /// triangles, call_of[t] the call of triangle t (< call_count). Two
@@ -34,6 +45,7 @@ struct CallCrossings {
 /// calls' boxes overlap.
 [[nodiscard]] CallCrossings find_call_crossings(const TriangleMesh& mesh,
                                                 const std::vector<std::uint32_t>& call_of,
-                                                std::uint32_t call_count);
+                                                std::uint32_t call_count,
+                                                const CrossingFilter& filter = {});
 
 }  // namespace cmbg::detail

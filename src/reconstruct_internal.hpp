@@ -44,9 +44,6 @@ void trace_footprint(const SliceTriangulation& lower, const SliceTriangulation& 
                      const SlabTetrahedra& tets, const SlabSurface& surface, std::uint32_t call,
                      SlabTrace& trace);
 
-/// The triangles of slab (lo, hi); either may be null (a virtual empty slice).
-[[nodiscard]] Error run_slab(const PreparedSlice* lo, const PreparedSlice* hi, int lower_index,
-                             const ReconstructOptions& options, SlabReport& report,
-                             std::vector<std::array<std::uint32_t, 3>>& out);
+// run_slab (the triangles of one slab, per call) is in reconstruct_planes.hpp.
 
 }  // namespace cmbg::detail

@@ -11,6 +11,7 @@
 #include "cmbg/clip.hpp"
 #include "reconstruct_crossings.hpp"
 #include "reconstruct_internal.hpp"
+#include "reconstruct_planes.hpp"
 
 namespace cmbg::detail {
 namespace {
@@ -174,12 +175,7 @@ std::vector<std::uint32_t> all_contours(const PreparedSlice* s) {
 // the slab becomes direct BG. Slabs without crossings keep their output
 // unchanged.
 
-/// One call as built: its contours, the mapping calls it stands for, its triangles.
-struct BuiltCall {
-    std::vector<std::uint32_t> lower, upper;
-    std::vector<std::uint32_t> members;  ///< indices into the mapping's calls, sorted
-    std::vector<Tri> tris;
-};
+using BuiltCall = SlabCall;
 
 /// The triangles of all built calls as one mesh (vertices deduplicated, at
 /// their slice heights) and the call of every triangle. Uses scratch's
@@ -269,19 +265,140 @@ bool close_upwards(const PreparedSlice* lo, const PreparedSlice* hi,
     return joined;
 }
 
+
+/// Which built call owns each contour of each slice (kNone: none).
+void owners(const PreparedSlice* lo, const PreparedSlice* hi, const std::vector<BuiltCall>& built,
+            std::vector<std::uint32_t> (&owner)[2]) {
+    owner[0].assign(lo ? lo->forest.nodes.size() : 0, kNone);
+    owner[1].assign(hi ? hi->forest.nodes.size() : 0, kNone);
+    for (std::uint32_t c = 0; c < built.size(); ++c) {
+        for (std::uint32_t x : built[c].lower) owner[0][x] = c;
+        for (std::uint32_t x : built[c].upper) owner[1][x] = c;
+    }
+}
+
+/// Closes the classes of `parent` upwards (close_upwards until stable).
+bool close_all(const PreparedSlice* lo, const PreparedSlice* hi, const std::vector<BuiltCall>& built,
+               std::vector<std::uint32_t>& parent) {
+    const PreparedSlice none;
+    std::vector<std::uint32_t> owner[2];
+    owners(lo, hi, built, owner);
+    // A virtual side has no contours: close_upwards never reads its forest.
+    const PreparedSlice* l = lo ? lo : &none;
+    const PreparedSlice* h = hi ? hi : &none;
+    bool any = false;
+    while (close_upwards(l, h, built, owner, parent)) any = true;
+    return any;
+}
+
+/// Replaces the built calls by the classes of `parent` (in the order of
+/// their smallest call: the output keeps the mapping's call order),
+/// rebuilding each class of two or more calls as one call. Returns whether
+/// any calls were united.
+bool apply_classes(const PreparedSlice* lo, const PreparedSlice* hi, std::vector<BuiltCall>& built,
+                   std::vector<std::uint32_t>& parent, SlabScratch& scratch) {
+    std::vector<BuiltCall> next;
+    std::vector<std::uint32_t> slot(built.size(), kNone), joined;
+    for (std::uint32_t c = 0; c < built.size(); ++c) {
+        const std::uint32_t r = find_root(parent, c);
+        if (slot[r] == kNone) {
+            slot[r] = static_cast<std::uint32_t>(next.size());
+            next.push_back(BuiltCall{});
+            joined.push_back(0);
+        }
+        BuiltCall& into = next[slot[r]];
+        if (joined[slot[r]]++ == 0) into.tris = std::move(built[c].tris);
+        into.lower.insert(into.lower.end(), built[c].lower.begin(), built[c].lower.end());
+        into.upper.insert(into.upper.end(), built[c].upper.begin(), built[c].upper.end());
+        into.members.insert(into.members.end(), built[c].members.begin(), built[c].members.end());
+    }
+    if (next.size() == built.size()) {
+        built = std::move(next);
+        return false;
+    }
+    SlabReport discard;  // counters of trial builds; the final pass counts
+    for (std::uint32_t k = 0; k < next.size(); ++k) {
+        if (joined[k] == 1) continue;  // as built
+        BuiltCall& b = next[k];
+        for (auto* v : {&b.lower, &b.upper, &b.members}) std::sort(v->begin(), v->end());
+        b.tris.clear();
+        surface_call(lo, hi, b.lower, b.upper, scratch, discard, b.tris, nullptr, b.members[0]);
+    }
+    built = std::move(next);
+    return true;
+}
+
+/// The in-slab fallback: while calls of the slab cross, unite the crossing
+/// calls (closed upwards) and rebuild them. Virtual slabs hold caps of one
+/// slice only: regions of different calls have disjoint interiors there,
+/// nothing can cross. first_crossings receives the crossing triangle pairs
+/// of the calls as given. Returns whether any calls were united.
+bool settle_slab(const PreparedSlice* lo, const PreparedSlice* hi, std::vector<BuiltCall>& built,
+                 SlabScratch& scratch, std::uint64_t* first_crossings) {
+    if (!lo || !hi || built.size() < 2) return false;
+    bool merged = false;
+    std::vector<std::uint32_t> call_of;
+    for (bool first = true;; first = false) {
+        const TriangleMesh mesh = slab_mesh(lo, hi, built, scratch, call_of);
+        const CallCrossings cr =
+            find_call_crossings(mesh, call_of, static_cast<std::uint32_t>(built.size()));
+        if (first && first_crossings) *first_crossings = cr.crossing_pairs;
+        if (cr.calls.empty()) break;
+        std::vector<std::uint32_t> parent(built.size());
+        for (std::uint32_t c = 0; c < built.size(); ++c) parent[c] = c;
+        for (const auto& [a, b] : cr.calls) (void)unite(parent, a, b);
+        (void)close_all(lo, hi, built, parent);
+        merged |= apply_classes(lo, hi, built, parent, scratch);
+    }
+    return merged;
+}
+
+/// Rebuilds every call with the report's counters and the trace, as if the
+/// mapping had made them; the merges are listed from the calls' members.
+void recount(const PreparedSlice* lo, const PreparedSlice* hi, const ReconstructOptions& options,
+             SlabScratch& scratch, SlabReport& report, SlabBuild& build) {
+    SlabReport fresh;
+    fresh.lower = report.lower;
+    fresh.mapping = std::move(report.mapping);
+    fresh.crossing_pairs = report.crossing_pairs;
+    fresh.contact_pairs = report.contact_pairs;
+    fresh.seconds = report.seconds;
+    report = std::move(fresh);
+    SlabTrace* trace = options.trace ? &options.trace->slabs[report.lower + 1] : nullptr;
+    if (trace) {
+        trace->footprint.resize(build.trace_footprints);
+        trace->tetrahedra = build.trace_tetrahedra;
+    }
+    for (BuiltCall& b : build.calls) {
+        b.tris.clear();
+        surface_call(lo, hi, b.lower, b.upper, scratch, report, b.tris, trace, b.members[0]);
+        if (b.members.size() > 1) report.merges.push_back({b.members, b.lower, b.upper});
+    }
+}
+
+/// Scratch arrays sized for the slab's slices.
+SlabScratch make_scratch(const PreparedSlice* lo, const PreparedSlice* hi) {
+    SlabScratch scratch;
+    if (lo) scratch.local_lower.assign(lo->conforming.sub.points.size(), kNone);
+    if (hi) scratch.local_upper.assign(hi->conforming.sub.points.size(), kNone);
+    return scratch;
+}
+
 }  // namespace
 
 Error run_slab(const PreparedSlice* lo, const PreparedSlice* hi, int lower_index,
-               const ReconstructOptions& options, SlabReport& report, std::vector<Tri>& out) {
+               const ReconstructOptions& options, SlabReport& report, SlabBuild& out) {
     const auto t0 = std::chrono::steady_clock::now();
     report.lower = lower_index;
-    SlabScratch scratch;
+    out = SlabBuild{};
+    SlabScratch scratch = make_scratch(lo, hi);
     SlabTrace* trace = options.trace ? &options.trace->slabs[lower_index + 1] : nullptr;
-    if (lo) scratch.local_lower.assign(lo->conforming.sub.points.size(), kNone);
-    if (hi) scratch.local_upper.assign(hi->conforming.sub.points.size(), kNone);
     if (options.method == Method::DirectBG) {
         const std::vector<std::uint32_t> a = all_contours(lo), b = all_contours(hi);
-        if (!a.empty() || !b.empty()) surface_call(lo, hi, a, b, scratch, report, out, trace, 0);
+        if (!a.empty() || !b.empty()) {
+            out.calls.push_back(BuiltCall{a, b, {0}, {}});
+            surface_call(lo, hi, a, b, scratch, report, out.calls[0].tris, trace, 0);
+        }
         report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         return Error{};
     }
@@ -302,93 +419,47 @@ Error run_slab(const PreparedSlice* lo, const PreparedSlice* hi, int lower_index
     Result<SlabMapping> m = map_slab(lr, ur, make_overlap_oracle(overlap), mo);
     if (!m.ok()) return m.error;
     if (trace) trace_overlaps(lo, hi, *trace);
-    // The counters before any call, to rebuild from if calls are merged.
-    const SlabReport before = report;
-    const std::size_t trace_footprints = trace ? trace->footprint.size() : 0;
-    const std::uint64_t trace_tetrahedra = trace ? trace->tetrahedra : 0;
+    // The trace before any call, to rebuild from if calls are merged.
+    out.trace_footprints = trace ? trace->footprint.size() : 0;
+    out.trace_tetrahedra = trace ? trace->tetrahedra : 0;
     report.mapping = std::move(m.value);
     const std::vector<SurfacingCall>& calls = report.mapping.calls;
-    std::vector<BuiltCall> built(calls.size());
+    std::vector<BuiltCall>& built = out.calls;
+    built.resize(calls.size());
     for (std::uint32_t c = 0; c < calls.size(); ++c) {
         built[c].lower = calls[c].lower;
         built[c].upper = calls[c].upper;
         built[c].members = {c};
         surface_call(lo, hi, calls[c].lower, calls[c].upper, scratch, report, built[c].tris, trace, c);
     }
-    // Virtual slabs hold caps of one slice only: regions of different calls
-    // have disjoint interiors there, nothing can cross.
-    bool merged = false;
-    if (lo && hi && built.size() >= 2) {
-        std::vector<std::uint32_t> call_of;
-        SlabReport discard;  // counters of trial builds; the final pass counts
-        for (bool first = true;; first = false) {
-            const TriangleMesh mesh = slab_mesh(lo, hi, built, scratch, call_of);
-            const CallCrossings cr =
-                find_call_crossings(mesh, call_of, static_cast<std::uint32_t>(built.size()));
-            if (first) report.crossing_pairs = cr.crossing_pairs;
-            if (cr.calls.empty()) break;
-            merged = true;
-            std::vector<std::uint32_t> owner[2] = {
-                std::vector<std::uint32_t>(lo->forest.nodes.size(), kNone),
-                std::vector<std::uint32_t>(hi->forest.nodes.size(), kNone)};
-            for (std::uint32_t c = 0; c < built.size(); ++c) {
-                for (std::uint32_t x : built[c].lower) owner[0][x] = c;
-                for (std::uint32_t x : built[c].upper) owner[1][x] = c;
-            }
-            std::vector<std::uint32_t> parent(built.size());
-            for (std::uint32_t c = 0; c < built.size(); ++c) parent[c] = c;
-            for (const auto& [a, b] : cr.calls) (void)unite(parent, a, b);
-            while (close_upwards(lo, hi, built, owner, parent)) {
-            }
-            // Classes in the order of their smallest call (the root): the
-            // output keeps the mapping's call order.
-            std::vector<BuiltCall> next;
-            std::vector<std::uint32_t> slot(built.size(), kNone), joined;
-            for (std::uint32_t c = 0; c < built.size(); ++c) {
-                const std::uint32_t r = find_root(parent, c);
-                if (slot[r] == kNone) {
-                    slot[r] = static_cast<std::uint32_t>(next.size());
-                    next.push_back(BuiltCall{});
-                    joined.push_back(0);
-                }
-                BuiltCall& into = next[slot[r]];
-                if (joined[slot[r]]++ == 0) into.tris = std::move(built[c].tris);
-                into.lower.insert(into.lower.end(), built[c].lower.begin(), built[c].lower.end());
-                into.upper.insert(into.upper.end(), built[c].upper.begin(), built[c].upper.end());
-                into.members.insert(into.members.end(), built[c].members.begin(),
-                                    built[c].members.end());
-            }
-            for (std::uint32_t k = 0; k < next.size(); ++k) {
-                if (joined[k] == 1) continue;  // as built
-                BuiltCall& b = next[k];
-                for (auto* v : {&b.lower, &b.upper, &b.members}) std::sort(v->begin(), v->end());
-                b.tris.clear();
-                surface_call(lo, hi, b.lower, b.upper, scratch, discard, b.tris, nullptr, b.members[0]);
-            }
-            built = std::move(next);
-        }
-    }
-    if (merged) {
-        // Rebuild the final calls with the report's counters and the trace,
-        // as if the mapping had made them.
-        SlabMapping mapping = std::move(report.mapping);
-        const std::uint64_t crossing = report.crossing_pairs;
-        report = before;
-        report.mapping = std::move(mapping);
-        report.crossing_pairs = crossing;
-        if (trace) {
-            trace->footprint.resize(trace_footprints);
-            trace->tetrahedra = trace_tetrahedra;
-        }
-        for (BuiltCall& b : built) {
-            b.tris.clear();
-            surface_call(lo, hi, b.lower, b.upper, scratch, report, b.tris, trace, b.members[0]);
-            if (b.members.size() > 1) report.merges.push_back({b.members, b.lower, b.upper});
-        }
-    }
-    for (const BuiltCall& b : built) out.insert(out.end(), b.tris.begin(), b.tris.end());
+    if (settle_slab(lo, hi, built, scratch, &report.crossing_pairs))
+        recount(lo, hi, options, scratch, report, out);
     report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return Error{};
+}
+
+bool close_classes(const PreparedSlice* lo, const PreparedSlice* hi, const SlabBuild& build,
+                   std::vector<std::uint32_t>& parent) {
+    return close_all(lo, hi, build.calls, parent);
+}
+
+bool rebuild_slab(const PreparedSlice* lo, const PreparedSlice* hi, const ReconstructOptions& options,
+                  std::vector<std::uint32_t> parent, SlabReport& report, SlabBuild& build) {
+    SlabScratch scratch = make_scratch(lo, hi);
+    (void)close_all(lo, hi, build.calls, parent);
+    if (!apply_classes(lo, hi, build.calls, parent, scratch)) return false;
+    (void)settle_slab(lo, hi, build.calls, scratch, nullptr);
+    recount(lo, hi, options, scratch, report, build);
+    return true;
+}
+
+void flatten(SlabBuild& build, std::vector<std::array<std::uint32_t, 3>>& out) {
+    std::size_t total = 0;
+    for (const SlabCall& c : build.calls) total += c.tris.size();
+    out.clear();
+    out.reserve(total);
+    for (const SlabCall& c : build.calls) out.insert(out.end(), c.tris.begin(), c.tris.end());
+    build = SlabBuild{};
 }
 
 }  // namespace cmbg::detail

@@ -195,6 +195,36 @@ TEST_CASE("real: femur at N = 100, a valid solid") {
     MESSAGE(line("femur N=100 cmbg", r));
 }
 
+TEST_CASE("real: femur at N = 150 and 300, contacts between adjacent slabs are settled") {
+    // docs/FIDELITY.md, "contacts between adjacent slabs": on 6e6187a (the
+    // in-slab fallback only) 6 and 24 self-intersecting pairs, all between
+    // two adjacent slabs in their common slice plane. settle_plane unites
+    // the calls involved on both sides. Measured now (bench_fidelity
+    // --table): N = 150 valid, genus 2, 21 components, 117/149 planes, mean
+    // IoU 0.9865, Hausdorff/diag 0.0160, volume ratio 0.9973; N = 300 valid,
+    // genus 5, 36 components, 246/299, 0.9915, 0.0148, 0.9994.
+    struct Floor {
+        int n;
+        std::uint32_t topology;
+        double iou;
+    };
+    for (const Floor fl : {Floor{150, 114, 0.984}, Floor{300, 240, 0.989}}) {
+        CAPTURE(fl.n);
+        const Fidelity f = run_sliced("femur", fl.n, Method::ContourMapBG);
+        const ComparisonReport& r = f.report;
+        CHECK(f.valid_solid);
+        CHECK(r.recon.self_intersecting_pairs == 0);
+        CHECK(r.recon.closed_manifold);
+        CHECK(r.recon.genus >= 1);
+        CHECK(r.topology_matches >= fl.topology);
+        CHECK(r.mean_iou > fl.iou);
+        CHECK(r.hausdorff < 0.02);
+        CHECK(r.volume_ratio > 0.99);
+        CHECK(r.volume_ratio < 1.005);
+        MESSAGE(line(fl.n == 150 ? "femur N=150 cmbg" : "femur N=300 cmbg", r));
+    }
+}
+
 TEST_CASE("real: anchor at N = 40 with threshold 0.1 gets genus 4 in one piece") {
     // Measured at threshold 0.1: 33/39 planes, mean IoU 0.9623, genus 4, one
     // component. At the default 0.2 the mapping does not relate the shank to

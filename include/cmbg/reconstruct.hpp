@@ -75,7 +75,8 @@ struct ReconstructOptions {
 };
 
 /// One call of the surfacing fallback (run_slab): mapping calls whose
-/// triangles crossed, rebuilt as one BG call over the union of their
+/// triangles crossed (in the slab, or those of the adjacent slab in the
+/// common slice plane), rebuilt as one BG call over the union of their
 /// contours (closed upwards so that the union is a region of the forests:
 /// see reconstruct_slab.cpp).
 struct CallMerge {
@@ -103,6 +104,11 @@ struct SlabReport {
     /// Triangle pairs of different mapping calls that crossed as the
     /// mapping built them (before the fallback); 0 in almost every slab.
     std::uint64_t crossing_pairs = 0;
+    /// Triangle pairs of this slab and the slab above that crossed in
+    /// their common slice plane as built (before settle_plane united the
+    /// calls involved on both sides; see reconstruct_planes.hpp); 0 in
+    /// almost every slab.
+    std::uint64_t contact_pairs = 0;
     /// The merged calls the fallback built instead (empty: every call as
     /// the mapping made it). Counters above count the calls actually built.
     std::vector<CallMerge> merges;

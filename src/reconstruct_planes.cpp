@@ -1,0 +1,364 @@
+// reconstruct_planes.cpp — contacts between the two slabs of one slice
+// plane (reconstruct_planes.hpp), settled by uniting the calls involved.
+//
+// Why. The seed paper builds every slab on its own (3.2.5): each call
+// triangulates its subset of each slice's contours. Two slabs meeting at
+// slice p need not split slice p alike: e.g. femur N = 150, slice 1 has an
+// outer contour 0 and holes 1..4; slab (0, 1) caps the region with the
+// triangulation of {0, 1, 2, 3, 4}, while slab (1, 2) tiles the holes by
+// rule (ii) and builds its solid call over {0} alone, whose tube of slice
+// 2's new hole closes with a ridge edge of DT({0}) lying in plane 1, right
+// through the other slab's cap triangles. Each slab is consistent; the
+// union is not a solid. When both slabs see one subset T of slice p's
+// contours in one call each, both triangulate T the same way
+// (triangulate_subset is deterministic) and their in-plane edges and
+// triangles meet only in shared faces: a ridge on a cap edge is a shared
+// (non-manifold) edge that repair_pinches splits, never a crossing.
+//
+// How. The triangles of both slabs with an edge in the plane go into one
+// mesh, tagged with their call; find_call_crossings pairs only calls of
+// different slabs and skips flat-flat pairs (caps of one region from both
+// sides: cancelled or removed by the assembly). The crossing calls, plus
+// every call of either slab that shares a slice-p contour with them
+// (transitively), plus what close_classes needs so that each slab's part
+// is a region of the forests, become one call in each slab; both slabs are
+// rebuilt (rebuild_slab, with the in-slab fallback) and the plane tested
+// again, until nothing crosses or no call can be united any more. At worst
+// both slabs become direct BG at that plane, which has no such contact.
+// Planes without a contact (almost all) keep both slabs' output as built.
+//
+// A rebuilt slab below can touch its lower plane differently than before;
+// that plane was settled already and is not tested again (stream order:
+// plane p - 1 before plane p). The unions there are of calls sharing
+// slice-p contours; their other side changes only when those calls had
+// contours of slice p - 1 too.
+#include "reconstruct_planes.hpp"
+
+#include <algorithm>
+#include <cassert>
+
+#include "reconstruct_crossings.hpp"
+
+namespace cmbg::detail {
+namespace {
+
+using Tri = std::array<std::uint32_t, 3>;
+
+/// Union-find root (path halving).
+std::uint32_t root_of(std::vector<std::uint32_t>& parent, std::uint32_t c) {
+    while (parent[c] != c) c = parent[c] = parent[parent[c]];
+    return c;
+}
+
+/// Unites the classes of a and b (the smaller root wins); whether they were apart.
+bool join(std::vector<std::uint32_t>& parent, std::uint32_t a, std::uint32_t b) {
+    a = root_of(parent, a);
+    b = root_of(parent, b);
+    if (a == b) return false;
+    parent[std::max(a, b)] = std::min(a, b);
+    return true;
+}
+
+/// The slices of the two slabs and where their global vertex ids start.
+struct PlaneSlices {
+    const PreparedSlice* s[3];  ///< lo, mid, hi (lo or hi may be null)
+    /// Which of the three slices holds global vertex g.
+    int slice_of(std::uint32_t g) const {
+        for (int k = 0; k < 3; ++k) {
+            if (!s[k]) continue;
+            const std::uint32_t n = static_cast<std::uint32_t>(s[k]->conforming.sub.points.size());
+            if (g >= s[k]->mesh_offset && g - s[k]->mesh_offset < n) return k;
+        }
+        assert(false && "vertex of no slice of the plane's slabs");
+        return 1;
+    }
+};
+
+/// The triangles of both slabs with at least two corners on slice mid, as
+/// one mesh at the slices' heights, and the call of every triangle: calls
+/// of the slab below first, then those of the slab above.
+TriangleMesh plane_mesh(const PlaneSlices& ps, const SlabBuild& below, const SlabBuild& above,
+                        std::vector<std::uint32_t>& call_of, std::vector<std::uint32_t>& global) {
+    TriangleMesh mesh;
+    call_of.clear();
+    global.clear();
+    std::vector<std::uint32_t> local[3];
+    for (int k = 0; k < 3; ++k)
+        if (ps.s[k]) local[k].assign(ps.s[k]->conforming.sub.points.size(), kNone);
+    auto vertex = [&](std::uint32_t g, int k) {
+        const std::uint32_t v = g - ps.s[k]->mesh_offset;
+        std::uint32_t& id = local[k][v];
+        if (id == kNone) {
+            id = static_cast<std::uint32_t>(mesh.vertices.size());
+            const Point2 p = ps.s[k]->conforming.sub.points[v];
+            mesh.vertices.push_back({p.x, p.y, ps.s[k]->slice->z});
+            global.push_back(g);
+        }
+        return id;
+    };
+    const std::uint32_t nb = static_cast<std::uint32_t>(below.calls.size());
+    for (int side = 0; side < 2; ++side) {
+        const SlabBuild& b = side == 0 ? below : above;
+        for (std::uint32_t c = 0; c < b.calls.size(); ++c)
+            for (const Tri& t : b.calls[c].tris) {
+                int k[3], on_mid = 0;
+                for (int j = 0; j < 3; ++j) on_mid += (k[j] = ps.slice_of(t[j])) == 1;
+                if (on_mid < 2) continue;  // touches the plane at a corner at most
+                mesh.triangles.push_back({vertex(t[0], k[0]), vertex(t[1], k[1]), vertex(t[2], k[2])});
+                call_of.push_back(side == 0 ? c : nb + c);
+            }
+    }
+    return mesh;
+}
+
+/// An in-plane edge (global vertex ids a < b) with more than two faces from
+/// both slabs, and the calls of those faces.
+struct SharedEdge {
+    std::uint32_t a, b;
+    std::vector<std::uint32_t> calls;  ///< combined call indices
+};
+
+/// The point of global vertex g.
+Point3 point_of(const PlaneSlices& ps, std::uint32_t g) {
+    const PreparedSlice* s = ps.s[ps.slice_of(g)];
+    const Point2 p = s->conforming.sub.points[g - s->mesh_offset];
+    return {p.x, p.y, s->slice->z};
+}
+
+/// The shared edges that repair_pinches would leave with more than two
+/// faces. The repair decides at each endpoint from the faces around it
+/// (their angles about the edge, and the fans they form), all of which
+/// come from the two slabs: so it is run on the star of both endpoints
+/// (every triangle of the two slabs at a or b) and the edge's faces are
+/// counted after it. One pass over the slabs' triangles for all edges.
+std::vector<SharedEdge> unrepairable(const PlaneSlices& ps, const SlabBuild& below,
+                                     const SlabBuild& above, std::vector<SharedEdge> edges) {
+    if (edges.empty()) return edges;
+    std::vector<std::uint32_t> ends;
+    for (const SharedEdge& e : edges) ends.insert(ends.end(), {e.a, e.b});
+    std::sort(ends.begin(), ends.end());
+    ends.erase(std::unique(ends.begin(), ends.end()), ends.end());
+    std::vector<std::pair<std::uint32_t, Tri>> at;  // (endpoint, triangle at it)
+    for (const SlabBuild* b : {&below, &above})
+        for (const SlabCall& c : b->calls)
+            for (const Tri& t : c.tris)
+                for (std::uint32_t v : t)
+                    if (std::binary_search(ends.begin(), ends.end(), v)) at.push_back({v, t});
+    std::sort(at.begin(), at.end());
+    auto range = [&](std::uint32_t v) {
+        return std::equal_range(at.begin(), at.end(), std::pair<std::uint32_t, Tri>{v, Tri{0, 0, 0}},
+                                [](const auto& x, const auto& y) { return x.first < y.first; });
+    };
+    std::vector<SharedEdge> out;
+    for (SharedEdge& e : edges) {
+        std::vector<Tri> tris;
+        for (std::uint32_t v : {e.a, e.b}) {
+            const auto r = range(v);
+            for (auto it = r.first; it != r.second; ++it) tris.push_back(it->second);
+        }
+        std::sort(tris.begin(), tris.end());
+        tris.erase(std::unique(tris.begin(), tris.end()), tris.end());
+        TriangleMesh star;
+        std::vector<std::uint32_t> ids;  // star vertex -> global id, sorted after the pass
+        for (const Tri& t : tris) ids.insert(ids.end(), t.begin(), t.end());
+        std::sort(ids.begin(), ids.end());
+        ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+        auto id = [&](std::uint32_t g) {
+            return static_cast<std::uint32_t>(std::lower_bound(ids.begin(), ids.end(), g) - ids.begin());
+        };
+        for (std::uint32_t g : ids) star.vertices.push_back(point_of(ps, g));
+        for (const Tri& t : tris) star.triangles.push_back({id(t[0]), id(t[1]), id(t[2])});
+        (void)repair_pinches(star);  // copies get new ids: faces still on (a, b) were not split off
+        const std::uint32_t sa = id(e.a), sb = id(e.b);
+        std::uint32_t faces = 0;
+        for (const Tri& t : star.triangles) {
+            int hits = 0;
+            for (std::uint32_t v : t) hits += (v == sa) + (v == sb);
+            faces += hits == 2;
+        }
+        if (faces > 2) out.push_back(std::move(e));
+    }
+    return out;
+}
+
+/// The in-plane edges with more than two faces from both slabs: e.g. a
+/// ridge of one slab on a cap or ridge edge of the other (the contact when
+/// both triangulations agree there), once pairs of opposite
+/// twin triangles (caps of one region from both sides, cancelled by the
+/// assembly) are left out. O(n log n) for the plane mesh's n triangles.
+std::vector<SharedEdge> shared_edges(const TriangleMesh& mesh, const std::vector<std::uint32_t>& call_of,
+                                     const std::vector<std::uint32_t>& global, std::uint32_t nb) {
+    const std::uint32_t n = static_cast<std::uint32_t>(mesh.triangles.size());
+    // Opposite twins of the two slabs: sorted vertices, orientation parity.
+    struct TwinKey {
+        std::array<std::uint32_t, 3> v;
+        std::uint32_t odd, side, t;
+    };
+    std::vector<TwinKey> keys(n);
+    for (std::uint32_t t = 0; t < n; ++t) {
+        std::array<std::uint32_t, 3> v = mesh.triangles[t];
+        std::uint32_t swaps = 0;
+        for (int i = 0; i < 2; ++i)
+            for (int j = 0; j + 1 < 3 - i; ++j)
+                if (v[j] > v[j + 1]) {
+                    std::swap(v[j], v[j + 1]);
+                    ++swaps;
+                }
+        keys[t] = {v, swaps % 2, call_of[t] < nb ? 0u : 1u, t};
+    }
+    std::sort(keys.begin(), keys.end(), [](const TwinKey& a, const TwinKey& b) {
+        if (a.v != b.v) return a.v < b.v;
+        if (a.odd != b.odd) return a.odd < b.odd;
+        return a.t < b.t;
+    });
+    std::vector<std::uint8_t> gone(n, 0);
+    for (std::size_t i = 0; i < n;) {
+        std::size_t j = i;
+        while (j < n && keys[j].v == keys[i].v) ++j;
+        // One even and one odd copy from different slabs cancel.
+        for (std::size_t a = i; a < j; ++a)
+            for (std::size_t b = a + 1; b < j; ++b)
+                if (!gone[keys[a].t] && !gone[keys[b].t] && keys[a].odd != keys[b].odd &&
+                    keys[a].side != keys[b].side)
+                    gone[keys[a].t] = gone[keys[b].t] = 1;
+        i = j;
+    }
+    // In-plane edges: both ends at the plane's height.
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> edges;  // (edge key, triangle)
+    for (std::uint32_t t = 0; t < n; ++t) {
+        if (gone[t]) continue;
+        const std::array<std::uint32_t, 3>& v = mesh.triangles[t];
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t a = v[k], b = v[(k + 1) % 3];
+            if (mesh.vertices[a].z != mesh.vertices[b].z) continue;
+            edges.push_back({(static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b), t});
+        }
+    }
+    std::sort(edges.begin(), edges.end());
+    std::vector<SharedEdge> out;
+    for (std::size_t i = 0; i < edges.size();) {
+        std::size_t j = i;
+        bool sides[2] = {false, false};
+        while (j < edges.size() && edges[j].first == edges[i].first)
+            sides[call_of[edges[j++].second] < nb ? 0 : 1] = true;
+        if (j - i > 2 && sides[0] && sides[1]) {
+            const std::uint32_t a = global[edges[i].first >> 32];
+            const std::uint32_t b = global[edges[i].first & 0xffffffffu];
+            SharedEdge e{std::min(a, b), std::max(a, b), {}};
+            for (std::size_t k = i; k < j; ++k) e.calls.push_back(call_of[edges[k].second]);
+            out.push_back(std::move(e));
+        }
+        i = j;
+    }
+    return out;
+}
+
+/// Grows the classes of the crossing calls (combined index: below's calls,
+/// then above's at nb + c) until each holds, on each side, every call that
+/// owns a slice-mid contour of the class, and each side's part is closed
+/// upwards (close_classes). Classes without a crossing stay single calls.
+void grow_classes(const PlaneSlices& ps, const SlabBuild& below, const SlabBuild& above,
+                  std::vector<std::uint32_t>& parent) {
+    const std::uint32_t nb = static_cast<std::uint32_t>(below.calls.size());
+    const std::size_t contours = ps.s[1]->forest.nodes.size();
+    std::vector<std::uint32_t> own_below(contours, kNone), own_above(contours, kNone);
+    for (std::uint32_t c = 0; c < nb; ++c)
+        for (std::uint32_t x : below.calls[c].upper) own_below[x] = c;
+    for (std::uint32_t c = 0; c < above.calls.size(); ++c)
+        for (std::uint32_t x : above.calls[c].lower) own_above[x] = nb + c;
+    const std::uint32_t total = static_cast<std::uint32_t>(parent.size());
+    std::vector<std::uint8_t> active(total, 0);  // per root: holds a crossing
+    for (std::uint32_t c = 0; c < total; ++c)
+        if (root_of(parent, c) != c) active[c] = active[root_of(parent, c)] = 1;
+    auto unite_active = [&](std::uint32_t a, std::uint32_t b) {
+        if (!join(parent, a, b)) return false;
+        active[root_of(parent, a)] = 1;
+        return true;
+    };
+    for (bool changed = true; changed;) {
+        changed = false;
+        for (std::size_t x = 0; x < contours; ++x) {
+            // Mapping invariant: every contour is in exactly one call of each slab.
+            assert(own_below[x] != kNone && own_above[x] != kNone);
+            const std::uint32_t a = root_of(parent, own_below[x]), b = root_of(parent, own_above[x]);
+            if (a != b && (active[a] || active[b])) changed |= unite_active(a, b);
+        }
+        for (int side = 0; side < 2; ++side) {
+            const SlabBuild& build = side == 0 ? below : above;
+            const std::uint32_t base = side == 0 ? 0 : nb;
+            const std::uint32_t n = static_cast<std::uint32_t>(build.calls.size());
+            std::vector<std::uint32_t> local(n), first(total, kNone);
+            for (std::uint32_t c = 0; c < n; ++c) {
+                std::uint32_t& f = first[root_of(parent, base + c)];
+                if (f == kNone) f = c;
+                local[c] = f;  // a class's calls point to its first call of this side
+            }
+            if (!close_classes(side == 0 ? ps.s[0] : ps.s[1], side == 0 ? ps.s[1] : ps.s[2], build,
+                               local))
+                continue;
+            for (std::uint32_t c = 0; c < n; ++c)
+                changed |= unite_active(base + c, base + root_of(local, c));
+        }
+    }
+}
+
+/// The classes of `parent` restricted to one side, as a union-find over
+/// that side's calls; whether any class has two or more of them.
+bool side_classes(std::vector<std::uint32_t>& parent, std::uint32_t base, std::uint32_t n,
+                  std::vector<std::uint32_t>& local) {
+    local.assign(n, 0);
+    std::vector<std::uint32_t> first(parent.size(), kNone);
+    bool any = false;
+    for (std::uint32_t c = 0; c < n; ++c) {
+        std::uint32_t& f = first[root_of(parent, base + c)];
+        if (f == kNone) f = c;
+        else any = true;
+        local[c] = f;
+    }
+    return any;
+}
+
+}  // namespace
+
+void settle_plane(const PreparedSlice* lo, const PreparedSlice* mid, const PreparedSlice* hi,
+                  const ReconstructOptions& options, SlabReport& below_report, SlabBuild& below,
+                  SlabReport& above_report, SlabBuild& above) {
+    if (options.method != Method::ContourMapBG || !mid) return;
+    const PlaneSlices ps{{lo, mid, hi}};
+    std::vector<std::uint32_t> call_of, global;
+    for (bool first = true;; first = false) {
+        const std::uint32_t nb = static_cast<std::uint32_t>(below.calls.size());
+        const std::uint32_t total = nb + static_cast<std::uint32_t>(above.calls.size());
+        const TriangleMesh mesh = plane_mesh(ps, below, above, call_of, global);
+        std::vector<std::uint8_t> side(total, 0);
+        for (std::uint32_t c = nb; c < total; ++c) side[c] = 1;
+        CrossingFilter filter;
+        filter.side = &side;
+        filter.skip_flat_pairs = true;
+        const CallCrossings cr = find_call_crossings(mesh, call_of, total, filter);
+        std::vector<std::uint32_t> parent(total);
+        for (std::uint32_t c = 0; c < total; ++c) parent[c] = c;
+        for (const auto& [a, b] : cr.calls) (void)join(parent, a, b);
+        // Shared edges the pinch repair splits are left to it (no output
+        // changes there); the others are contacts like crossings.
+        bool shared = false;
+        for (const SharedEdge& e : unrepairable(ps, below, above, shared_edges(mesh, call_of, global, nb))) {
+            for (std::uint32_t c : e.calls) (void)join(parent, e.calls[0], c);
+            shared = true;
+        }
+        if (first) below_report.contact_pairs = cr.crossing_pairs;
+        if (cr.calls.empty() && !shared) return;
+        grow_classes(ps, below, above, parent);
+        std::vector<std::uint32_t> local;
+        bool changed = false;
+        if (side_classes(parent, 0, nb, local))
+            changed |= rebuild_slab(lo, mid, options, local, below_report, below);
+        if (side_classes(parent, nb, total - nb, local))
+            changed |= rebuild_slab(mid, hi, options, local, above_report, above);
+        // Nothing left to unite: both slabs hold the touched contours in one
+        // call each; what still crosses is left to the final check.
+        if (!changed) return;
+    }
+}
+
+}  // namespace cmbg::detail

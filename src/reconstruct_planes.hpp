@@ -1,0 +1,78 @@
+// reconstruct_planes.hpp — contacts between the two slabs of one slice
+// plane (reconstruct_planes.cpp; not installed), and the per-call form of
+// a slab's output that settling them needs (built by run_slab,
+// reconstruct_slab.cpp).
+//
+// Slab p lies between slices p - 1 and p, slab p + 1 between p and p + 1:
+// plane p is their common slice. Each slab triangulates subsets of slice
+// p's contours, one subset per surfacing call. When the two slabs split
+// the slice differently, an edge of one slab's triangulation (e.g. the
+// ridge where a hole's tube closes in the plane) can run through the cap
+// triangles or ridge edges of the other slab's triangulation: the two
+// surfaces touch in the plane along a segment or at a crossing point, and
+// the mesh self-intersects (docs/FIDELITY.md, "contacts between adjacent
+// slabs"). settle_plane finds such pairs and unites the calls involved, on
+// both sides, until both slabs see the touched contours as one subset:
+// then both sides use the same subset triangulation there, whose edges
+// and triangles meet only in shared faces (what is left is at worst a
+// shared edge or vertex, which the pinch repair splits).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "reconstruct_internal.hpp"
+
+namespace cmbg::detail {
+
+/// One surfacing call as built: its contours, the mapping calls it stands
+/// for, its triangles (global vertex ids).
+struct SlabCall {
+    std::vector<std::uint32_t> lower, upper;  ///< contours of each slice, sorted
+    std::vector<std::uint32_t> members;       ///< indices into the mapping's calls, sorted
+    std::vector<std::array<std::uint32_t, 3>> tris;
+};
+
+/// A slab's output kept per call until both its planes are settled.
+struct SlabBuild {
+    std::vector<SlabCall> calls;  ///< in the order of their smallest member
+    std::size_t trace_footprints = 0;  ///< the slab trace's sizes before any call
+    std::uint64_t trace_tetrahedra = 0;
+};
+
+/// The triangles of slab (lo, hi), per call; either slice may be null (a
+/// virtual empty slice). The mapping's calls, with the in-slab fallback
+/// (calls whose triangles cross become one call) applied.
+[[nodiscard]] Error run_slab(const PreparedSlice* lo, const PreparedSlice* hi, int lower_index,
+                             const ReconstructOptions& options, SlabReport& report, SlabBuild& out);
+
+/// Rebuilds a slab with its calls united by the union-find `parent` (over
+/// build.calls; each class closed upwards to a region of the forests), then
+/// the in-slab fallback again; the report's counters, merges and trace are
+/// recounted as if run_slab had built these calls. Returns whether any
+/// calls were united.
+bool rebuild_slab(const PreparedSlice* lo, const PreparedSlice* hi, const ReconstructOptions& options,
+                  std::vector<std::uint32_t> parent, SlabReport& report, SlabBuild& build);
+
+/// Extends the union-find `parent` over build.calls until every class is a
+/// region of the forests (reconstruct_slab.cpp's close_upwards); whether it joined any.
+bool close_classes(const PreparedSlice* lo, const PreparedSlice* hi, const SlabBuild& build,
+                   std::vector<std::uint32_t>& parent);
+
+/// Settles the contacts at plane `mid` between slab `below` (slices lo,
+/// mid) and slab `above` (slices mid, hi); lo or hi may be null (virtual
+/// end slabs). Counts the crossing triangle pairs found as built in
+/// below_report.contact_pairs. Mapping method only (direct BG sees whole
+/// slices on both sides). O((n + k) log n) for the n triangles of the two
+/// slabs with an edge in the plane and k box-overlapping pairs, per round;
+/// a round that finds a contact unites at least two calls, so there are at
+/// most C + 1 rounds for C calls of the two slabs (in practice 1 or 2).
+void settle_plane(const PreparedSlice* lo, const PreparedSlice* mid, const PreparedSlice* hi,
+                  const ReconstructOptions& options, SlabReport& below_report, SlabBuild& below,
+                  SlabReport& above_report, SlabBuild& above);
+
+/// The slab's triangles in call order (run_slab's output order); empties build.
+void flatten(SlabBuild& build, std::vector<std::array<std::uint32_t, 3>>& out);
+
+}  // namespace cmbg::detail

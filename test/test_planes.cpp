@@ -1,0 +1,133 @@
+// Tests of settle_plane (reconstruct_planes.cpp): contacts between the two
+// slabs of one slice plane are settled by uniting the calls involved.
+//   * a hand-made stack with the contact of docs/FIDELITY.md ("contacts
+//     between adjacent slabs"): a square with a large hole H0 on slice 0
+//     and, on slice 1, a small hole H1 half over H0's edge. H0 and H1 are
+//     not related (overlap 0.08 of H0's area), H0 is tiled by rule (ii)
+//     (0.92 of it lies over slice 1's solid), H1 is processed along its
+//     parent by rule (iii) (only 0.5 over slice 0's solid). So the virtual
+//     slab below slice 0 caps slice 0 with the triangulation of {outer,
+//     H0}, while slab (0, 1) builds its solid call over {outer} alone, and
+//     the tube of H1 closes with a ridge whose edge, an edge of that other
+//     triangulation, lies in plane 0 across the cap: measured on 6e6187a
+//     (before settle_plane) 50 self-intersecting pairs. The crossing
+//     triangles of both slabs, as built, are the report's contact_pairs;
+//     the result is a valid solid, the same for 1, 2 and 3 threads;
+//   * a stack without any contact keeps every call as the mapping made it.
+#include <doctest/doctest.h>
+
+#include <vector>
+
+#include "cmbg/brep.hpp"
+#include "cmbg/reconstruct.hpp"
+
+using namespace cmbg;
+
+namespace {
+
+/// An axis-aligned square of half-size h about (cx, cy); clockwise for a hole.
+Contour square(double cx, double cy, double h, bool hole) {
+    Contour c;
+    if (hole) c.points = {{cx - h, cy - h}, {cx - h, cy + h}, {cx + h, cy + h}, {cx + h, cy - h}};
+    else c.points = {{cx - h, cy - h}, {cx + h, cy - h}, {cx + h, cy + h}, {cx - h, cy + h}};
+    return c;
+}
+
+/// The hand-made stack of the file comment: three slices of the unit
+/// square (half-size 1), slice 0 with hole H0 (half-size 0.2 about (0.1,
+/// 0.1)), slice 1 with hole H1 (half-size 0.08 about (0.3, 0.1); overlap
+/// with H0 0.0128 = 0.5 of H1, 0.08 of H0), slice 2 without holes.
+Stack contact_stack() {
+    Stack st;
+    for (int s = 0; s < 3; ++s) {
+        Slice sl;
+        sl.z = 0.3 * s;
+        sl.contours.push_back(square(0.0, 0.0, 1.0, false));
+        if (s == 0) sl.contours.push_back(square(0.1, 0.1, 0.2, true));
+        if (s == 1) sl.contours.push_back(square(0.3, 0.1, 0.08, true));
+        st.slices.push_back(std::move(sl));
+    }
+    return st;
+}
+
+/// The screening rule of the hole group of one slab (the only one with
+/// `lower_side` contours only or upper ones only).
+ScreenRule hole_rule(const SlabReport& slab, bool lower_side) {
+    const SlabMapping& m = slab.mapping;
+    for (std::size_t g = 0; g < m.groups.size(); ++g)
+        if (m.groups[g].holes && m.groups[g].lower.empty() != lower_side) return m.screening[g].rule;
+    return ScreenRule::Solid;
+}
+
+}  // namespace
+
+TEST_SUITE("reconstruct") {
+
+TEST_CASE("planes: a ridge of one slab across the other slab's cap is settled into a valid solid") {
+    ReconstructOptions o;
+    o.threads = 1;
+    const Result<Reconstruction> r = reconstruct(contact_stack(), o);
+    REQUIRE_MESSAGE(r.ok(), r.error.to_string());
+    const ReconstructReport& rep = r.value.report;
+    REQUIRE(rep.slabs.size() == 4);
+    // The mapping as designed: H0 tiled by (ii), H1 along its parent by (iii).
+    CHECK(hole_rule(rep.slabs[1], true) == ScreenRule::TileHole);
+    CHECK(hole_rule(rep.slabs[1], false) == ScreenRule::OneHandle);
+    // As built, the two slabs at plane 0 crossed; nothing crossed inside a slab.
+    CHECK(rep.slabs[0].contact_pairs > 0);
+    for (const SlabReport& s : rep.slabs) CHECK(s.crossing_pairs == 0);
+    for (std::size_t k = 1; k < rep.slabs.size(); ++k) CHECK(rep.slabs[k].contact_pairs == 0);
+    // Settled: slab (0, 1) holds the outer contour and H0 of slice 0 in one call.
+    REQUIRE(rep.slabs[1].merges.size() == 1);
+    CHECK(rep.slabs[1].merges[0].lower == std::vector<std::uint32_t>{0, 1});
+    CHECK(rep.mesh.is_valid_solid());
+    CHECK(rep.mesh.self_intersections.intersecting_pairs == 0);
+    CHECK(rep.mesh.nonmanifold_edges == 0);
+}
+
+TEST_CASE("planes: the settled contact gives the same bytes for 1, 2 and 3 threads") {
+    std::vector<TriangleMesh> meshes;
+    for (unsigned t : {1u, 2u, 3u}) {
+        ReconstructOptions o;
+        o.threads = t;
+        const Result<Reconstruction> r = reconstruct(contact_stack(), o);
+        REQUIRE(r.ok());
+        meshes.push_back(r.value.mesh);
+    }
+    for (std::size_t k = 1; k < meshes.size(); ++k) {
+        CHECK(meshes[k].triangles == meshes[0].triangles);
+        REQUIRE(meshes[k].vertices.size() == meshes[0].vertices.size());
+        for (std::size_t v = 0; v < meshes[0].vertices.size(); ++v) {
+            CHECK(meshes[k].vertices[v].x == meshes[0].vertices[v].x);
+            CHECK(meshes[k].vertices[v].y == meshes[0].vertices[v].y);
+            CHECK(meshes[k].vertices[v].z == meshes[0].vertices[v].z);
+        }
+    }
+}
+
+TEST_CASE("planes: without a contact every call stays as the mapping made it") {
+    // The same square with one hole through all three slices: one hole
+    // group per slab, (iv) direct; the two slabs at each plane see the
+    // same subsets.
+    Stack st;
+    for (int s = 0; s < 3; ++s) {
+        Slice sl;
+        sl.z = 0.3 * s;
+        sl.contours.push_back(square(0.0, 0.0, 1.0, false));
+        sl.contours.push_back(square(0.1, 0.1, 0.2, true));
+        st.slices.push_back(std::move(sl));
+    }
+    ReconstructOptions o;
+    o.threads = 2;
+    const Result<Reconstruction> r = reconstruct(st, o);
+    REQUIRE(r.ok());
+    for (const SlabReport& s : r.value.report.slabs) {
+        CHECK(s.contact_pairs == 0);
+        CHECK(s.merges.empty());
+    }
+    CHECK(r.value.report.mesh.is_valid_solid());
+    REQUIRE(r.value.report.mesh.components.size() == 1);
+    CHECK(r.value.report.mesh.components[0].genus == 1);
+}
+
+}  // TEST_SUITE
