@@ -13,12 +13,22 @@
 // contours in one call each, both triangulate T the same way
 // (triangulate_subset is deterministic) and their in-plane edges and
 // triangles meet only in shared faces: a ridge on a cap edge is a shared
-// (non-manifold) edge that repair_pinches splits, never a crossing.
+// (non-manifold) edge, never a crossing.
+//
+// The same contact where the two triangulations agree already: a ridge of
+// one slab on an edge of the other's caps (or ridge), four faces at one
+// in-plane edge. repair_pinches splits most of these (the two sheets get
+// separate copies of the edge); where it cannot (its pairing at the
+// endpoints leaves the edge with more than two faces: femur N = 120, slice
+// 1), the edge counts as a contact too and its calls are united the same
+// way. Whether the repair can is decided by running it on the star of the
+// edge's endpoints, so edges it splits keep their output unchanged.
 //
 // How. The triangles of both slabs with an edge in the plane go into one
 // mesh, tagged with their call; find_call_crossings pairs only calls of
 // different slabs and skips flat-flat pairs (caps of one region from both
-// sides: cancelled or removed by the assembly). The crossing calls, plus
+// sides: cancelled or removed by the assembly). The crossing calls (and
+// those at unrepairable shared edges), plus
 // every call of either slab that shares a slice-p contour with them
 // (transitively), plus what close_classes needs so that each slab's part
 // is a region of the forests, become one call in each slab; both slabs are
@@ -341,13 +351,15 @@ void settle_plane(const PreparedSlice* lo, const PreparedSlice* mid, const Prepa
         for (const auto& [a, b] : cr.calls) (void)join(parent, a, b);
         // Shared edges the pinch repair splits are left to it (no output
         // changes there); the others are contacts like crossings.
-        bool shared = false;
-        for (const SharedEdge& e : unrepairable(ps, below, above, shared_edges(mesh, call_of, global, nb))) {
+        const std::vector<SharedEdge> stuck =
+            unrepairable(ps, below, above, shared_edges(mesh, call_of, global, nb));
+        for (const SharedEdge& e : stuck)
             for (std::uint32_t c : e.calls) (void)join(parent, e.calls[0], c);
-            shared = true;
+        if (first) {
+            below_report.contact_pairs = cr.crossing_pairs;
+            below_report.contact_edges = stuck.size();
         }
-        if (first) below_report.contact_pairs = cr.crossing_pairs;
-        if (cr.calls.empty() && !shared) return;
+        if (cr.calls.empty() && stuck.empty()) return;
         grow_classes(ps, below, above, parent);
         std::vector<std::uint32_t> local;
         bool changed = false;

@@ -14,8 +14,9 @@
 // slabs"). settle_plane finds such pairs and unites the calls involved, on
 // both sides, until both slabs see the touched contours as one subset:
 // then both sides use the same subset triangulation there, whose edges
-// and triangles meet only in shared faces (what is left is at worst a
-// shared edge or vertex, which the pinch repair splits).
+// and triangles meet only in shared faces. A shared in-plane edge with
+// faces of both slabs that the pinch repair could not split is such a
+// contact too.
 #pragma once
 
 #include <array>
@@ -52,22 +53,28 @@ struct SlabBuild {
 /// the in-slab fallback again; the report's counters, merges and trace are
 /// recounted as if run_slab had built these calls. Returns whether any
 /// calls were united.
-bool rebuild_slab(const PreparedSlice* lo, const PreparedSlice* hi, const ReconstructOptions& options,
-                  std::vector<std::uint32_t> parent, SlabReport& report, SlabBuild& build);
+[[nodiscard]] bool rebuild_slab(const PreparedSlice* lo, const PreparedSlice* hi,
+                                const ReconstructOptions& options,
+                                std::vector<std::uint32_t> parent, SlabReport& report,
+                                SlabBuild& build);
 
 /// Extends the union-find `parent` over build.calls until every class is a
 /// region of the forests (reconstruct_slab.cpp's close_upwards); whether it joined any.
-bool close_classes(const PreparedSlice* lo, const PreparedSlice* hi, const SlabBuild& build,
-                   std::vector<std::uint32_t>& parent);
+[[nodiscard]] bool close_classes(const PreparedSlice* lo, const PreparedSlice* hi,
+                                 const SlabBuild& build, std::vector<std::uint32_t>& parent);
 
 /// Settles the contacts at plane `mid` between slab `below` (slices lo,
 /// mid) and slab `above` (slices mid, hi); lo or hi may be null (virtual
-/// end slabs). Counts the crossing triangle pairs found as built in
-/// below_report.contact_pairs. Mapping method only (direct BG sees whole
-/// slices on both sides). O((n + k) log n) for the n triangles of the two
-/// slabs with an edge in the plane and k box-overlapping pairs, per round;
-/// a round that finds a contact unites at least two calls, so there are at
-/// most C + 1 rounds for C calls of the two slabs (in practice 1 or 2).
+/// end slabs). Counts the crossing triangle pairs and unsplittable shared
+/// edges found as built in below_report.contact_pairs / contact_edges.
+/// Mapping method only (direct BG sees whole slices on both sides).
+/// O((n + k) log n) per round for the n triangles of the two slabs with an
+/// edge in the plane and k box-overlapping pairs (plus one pass over both
+/// slabs' triangles when some in-plane edge has more than two faces, and
+/// the repair on each such edge's star); a round that finds a contact
+/// unites at least two calls, so there are at most C + 1 rounds for C
+/// calls of the two slabs (1 or 2 on the femur), each rebuilding the two
+/// slabs (as the in-slab fallback does).
 void settle_plane(const PreparedSlice* lo, const PreparedSlice* mid, const PreparedSlice* hi,
                   const ReconstructOptions& options, SlabReport& below_report, SlabBuild& below,
                   SlabReport& above_report, SlabBuild& above);

@@ -362,6 +362,7 @@ void recount(const PreparedSlice* lo, const PreparedSlice* hi, const Reconstruct
     fresh.mapping = std::move(report.mapping);
     fresh.crossing_pairs = report.crossing_pairs;
     fresh.contact_pairs = report.contact_pairs;
+    fresh.contact_edges = report.contact_edges;
     fresh.seconds = report.seconds;
     report = std::move(fresh);
     SlabTrace* trace = options.trace ? &options.trace->slabs[report.lower + 1] : nullptr;

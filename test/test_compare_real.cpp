@@ -195,12 +195,15 @@ TEST_CASE("real: femur at N = 100, a valid solid") {
     MESSAGE(line("femur N=100 cmbg", r));
 }
 
-TEST_CASE("real: femur at N = 150 and 300, contacts between adjacent slabs are settled") {
+TEST_CASE("real: femur at N = 120, 150 and 300, contacts between adjacent slabs are settled") {
     // docs/FIDELITY.md, "contacts between adjacent slabs": on 6e6187a (the
-    // in-slab fallback only) 6 and 24 self-intersecting pairs, all between
-    // two adjacent slabs in their common slice plane. settle_plane unites
-    // the calls involved on both sides. Measured now (bench_fidelity
-    // --table): N = 150 valid, genus 2, 21 components, 117/149 planes, mean
+    // in-slab fallback only) N = 120 had a non-manifold edge the pinch
+    // repair could not split (a ridge on the other slab's cap edge), N = 150
+    // and 300 had 6 and 24 self-intersecting pairs, all between two
+    // adjacent slabs in their common slice plane. settle_plane unites the
+    // calls involved on both sides. Measured now (bench_fidelity --table):
+    // N = 120 valid, genus 2, 15 components, 92/119 planes, mean IoU
+    // 0.9834, Hausdorff/diag 0.0158, volume ratio 0.9953; N = 150 valid, genus 2, 21 components, 117/149 planes, mean
     // IoU 0.9865, Hausdorff/diag 0.0160, volume ratio 0.9973; N = 300 valid,
     // genus 5, 36 components, 246/299, 0.9915, 0.0148, 0.9994.
     struct Floor {
@@ -208,7 +211,7 @@ TEST_CASE("real: femur at N = 150 and 300, contacts between adjacent slabs are s
         std::uint32_t topology;
         double iou;
     };
-    for (const Floor fl : {Floor{150, 114, 0.984}, Floor{300, 240, 0.989}}) {
+    for (const Floor fl : {Floor{120, 89, 0.981}, Floor{150, 114, 0.984}, Floor{300, 240, 0.989}}) {
         CAPTURE(fl.n);
         const Fidelity f = run_sliced("femur", fl.n, Method::ContourMapBG);
         const ComparisonReport& r = f.report;
@@ -221,7 +224,7 @@ TEST_CASE("real: femur at N = 150 and 300, contacts between adjacent slabs are s
         CHECK(r.hausdorff < 0.02);
         CHECK(r.volume_ratio > 0.99);
         CHECK(r.volume_ratio < 1.005);
-        MESSAGE(line(fl.n == 150 ? "femur N=150 cmbg" : "femur N=300 cmbg", r));
+        MESSAGE(line(("femur N=" + std::to_string(fl.n) + " cmbg").c_str(), r));
     }
 }
 

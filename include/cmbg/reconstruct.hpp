@@ -7,6 +7,8 @@
 //        or one call over all contours               [--method bg, the baseline]
 //        for each surfacing call: BG(G_i, G_{i+1}) or a cap (d)
 //        calls whose triangles cross: rebuilt as one BG call (the fallback)
+//   per slice plane, once both its slabs are built: calls of the two slabs
+//        that touch in the plane are united on both sides (settle_plane)
 //   assemble, cancel coincident opposite caps, repair pinches, check (e)
 //
 // End caps come from two virtual empty slices below the first and above the
@@ -109,6 +111,9 @@ struct SlabReport {
     /// calls involved on both sides; see reconstruct_planes.hpp); 0 in
     /// almost every slab.
     std::uint64_t contact_pairs = 0;
+    /// In-plane edges there with faces of both slabs that the pinch repair
+    /// could not split (a ridge on the other slab's cap edge), as built.
+    std::uint64_t contact_edges = 0;
     /// The merged calls the fallback built instead (empty: every call as
     /// the mapping made it). Counters above count the calls actually built.
     std::vector<CallMerge> merges;
