@@ -55,6 +55,24 @@ bool z_meet(const Box3z& a, const Box3z& b) { return !(a.zhi < b.zlo || b.zhi < 
 /// Whether a triangle with this box lies in one z plane.
 bool flat(const Box3z& b) { return b.zlo == b.zhi; }
 
+/// Whether the part of t or of u in the plane z = plane_z is an edge whose
+/// two corners are corners of the other's part in the plane.
+bool edge_in_other(const TriangleMesh& mesh, std::uint32_t t, std::uint32_t u, double plane_z) {
+    std::uint32_t in[2][3], count[2] = {0, 0};
+    const std::uint32_t tri[2] = {t, u};
+    for (int s = 0; s < 2; ++s)
+        for (std::uint32_t v : mesh.triangles[tri[s]])
+            if (mesh.vertices[v].z == plane_z) in[s][count[s]++] = v;
+    for (int s = 0; s < 2; ++s) {
+        if (count[s] != 2) continue;
+        int found = 0;
+        for (std::uint32_t k = 0; k < count[1 - s]; ++k)
+            found += (in[1 - s][k] == in[s][0]) + (in[1 - s][k] == in[s][1]);
+        if (found == 2) return true;
+    }
+    return false;
+}
+
 /// Whether triangle u is triangle t with the opposite orientation (same
 /// vertex ids): a pair the assembly cancels.
 bool opposite_twins(const TriangleMesh& mesh, std::uint32_t t, std::uint32_t u) {
@@ -89,6 +107,7 @@ CallCrossings find_call_crossings(const TriangleMesh& mesh, const std::vector<st
     std::vector<bool> call_seen(call_count, false);
     for (std::uint32_t t = 0; t < n; ++t) {
         tri_box[t] = triangle_box(mesh, t);
+        if (filter.xy) tri_box[t].xy = (*filter.xy)[t];
         Box3z& c = call_box[call_of[t]];
         if (!call_seen[call_of[t]]) {
             c = tri_box[t];
@@ -168,6 +187,7 @@ CallCrossings find_call_crossings(const TriangleMesh& mesh, const std::vector<st
             const std::uint32_t t = list[0][q.first], u = list[1][q.second];
             if (!z_meet(tri_box[t], tri_box[u]) || opposite_twins(mesh, t, u)) continue;
             if (filter.skip_flat_pairs && flat(tri_box[t]) && flat(tri_box[u])) continue;
+            if (filter.in_plane && edge_in_other(mesh, t, u, filter.plane_z)) continue;
             if (!usable(t) || !usable(u)) continue;
             ++out.tested_pairs;
             if (!triangles_intersect(mesh, t, u)) continue;

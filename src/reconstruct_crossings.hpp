@@ -30,6 +30,18 @@ struct CrossingFilter {
     /// one region from both slabs, which the assembly cancels or removes
     /// as flat parts.
     bool skip_flat_pairs = false;
+    /// When non-null, the xy box of every triangle to filter with instead
+    /// of its own: it must hold every point where the triangle can meet a
+    /// triangle of another call (settle_plane: the triangle's part in the
+    /// slice plane, since the two slabs lie on either side of it).
+    const std::vector<Box2>* xy = nullptr;
+    /// When set, the calls of the two sides lie on either side of the
+    /// plane z = plane_z and meet only in it: a pair where one triangle's
+    /// part in the plane is an edge whose two corners are corners of the
+    /// other's part there (a contour edge both slabs use, a ridge on a cap
+    /// edge) meets only in that edge and is not tested.
+    bool in_plane = false;
+    double plane_z = 0.0;
 };
 
 /// The pairs of calls of one slab whose triangles intersect beyond shared

@@ -85,13 +85,16 @@ struct PlaneSlices {
 };
 
 /// The triangles of both slabs with at least two corners on slice mid, as
-/// one mesh at the slices' heights, and the call of every triangle: calls
-/// of the slab below first, then those of the slab above.
+/// one mesh at the slices' heights, the call of every triangle (calls of
+/// the slab below first, then those of the slab above), the global id of
+/// every vertex and the xy box of every triangle's part in the plane.
 TriangleMesh plane_mesh(const PlaneSlices& ps, const SlabBuild& below, const SlabBuild& above,
-                        std::vector<std::uint32_t>& call_of, std::vector<std::uint32_t>& global) {
+                        std::vector<std::uint32_t>& call_of, std::vector<std::uint32_t>& global,
+                        std::vector<Box2>& in_plane) {
     TriangleMesh mesh;
     call_of.clear();
     global.clear();
+    in_plane.clear();
     std::vector<std::uint32_t> local[3];
     for (int k = 0; k < 3; ++k)
         if (ps.s[k]) local[k].assign(ps.s[k]->conforming.sub.points.size(), kNone);
@@ -114,8 +117,15 @@ TriangleMesh plane_mesh(const PlaneSlices& ps, const SlabBuild& below, const Sla
                 int k[3], on_mid = 0;
                 for (int j = 0; j < 3; ++j) on_mid += (k[j] = ps.slice_of(t[j])) == 1;
                 if (on_mid < 2) continue;  // touches the plane at a corner at most
-                mesh.triangles.push_back({vertex(t[0], k[0]), vertex(t[1], k[1]), vertex(t[2], k[2])});
+                const Tri m = {vertex(t[0], k[0]), vertex(t[1], k[1]), vertex(t[2], k[2])};
+                mesh.triangles.push_back(m);
                 call_of.push_back(side == 0 ? c : nb + c);
+                // The two slabs lie on either side of the plane: they can
+                // meet only in it, in this triangle's edge or face there.
+                Box2 box;
+                for (int j = 0; j < 3; ++j)
+                    if (k[j] == 1) box.add(Point2{mesh.vertices[m[j]].x, mesh.vertices[m[j]].y});
+                in_plane.push_back(box);
             }
     }
     return mesh;
@@ -195,70 +205,71 @@ std::vector<SharedEdge> unrepairable(const PlaneSlices& ps, const SlabBuild& bel
 /// ridge of one slab on a cap or ridge edge of the other (the contact when
 /// both triangulations agree there), once pairs of opposite
 /// twin triangles (caps of one region from both sides, cancelled by the
-/// assembly) are left out. O(n log n) for the plane mesh's n triangles.
+/// assembly) are left out. O(n + V) for the plane mesh's n triangles and V
+/// vertices (plus small sorts per vertex).
 std::vector<SharedEdge> shared_edges(const TriangleMesh& mesh, const std::vector<std::uint32_t>& call_of,
                                      const std::vector<std::uint32_t>& global, std::uint32_t nb) {
+    // In-plane edges (both ends at one height), bucketed by their smaller
+    // endpoint (a counting sort), each bucket sorted by the other end.
     const std::uint32_t n = static_cast<std::uint32_t>(mesh.triangles.size());
-    // Opposite twins of the two slabs: sorted vertices, orientation parity.
-    struct TwinKey {
-        std::array<std::uint32_t, 3> v;
-        std::uint32_t odd, side, t;
-    };
-    std::vector<TwinKey> keys(n);
-    for (std::uint32_t t = 0; t < n; ++t) {
-        std::array<std::uint32_t, 3> v = mesh.triangles[t];
-        std::uint32_t swaps = 0;
-        for (int i = 0; i < 2; ++i)
-            for (int j = 0; j + 1 < 3 - i; ++j)
-                if (v[j] > v[j + 1]) {
-                    std::swap(v[j], v[j + 1]);
-                    ++swaps;
-                }
-        keys[t] = {v, swaps % 2, call_of[t] < nb ? 0u : 1u, t};
-    }
-    std::sort(keys.begin(), keys.end(), [](const TwinKey& a, const TwinKey& b) {
-        if (a.v != b.v) return a.v < b.v;
-        if (a.odd != b.odd) return a.odd < b.odd;
-        return a.t < b.t;
-    });
-    std::vector<std::uint8_t> gone(n, 0);
-    for (std::size_t i = 0; i < n;) {
-        std::size_t j = i;
-        while (j < n && keys[j].v == keys[i].v) ++j;
-        // One even and one odd copy from different slabs cancel.
-        for (std::size_t a = i; a < j; ++a)
-            for (std::size_t b = a + 1; b < j; ++b)
-                if (!gone[keys[a].t] && !gone[keys[b].t] && keys[a].odd != keys[b].odd &&
-                    keys[a].side != keys[b].side)
-                    gone[keys[a].t] = gone[keys[b].t] = 1;
-        i = j;
-    }
-    // In-plane edges: both ends at the plane's height.
-    std::vector<std::pair<std::uint64_t, std::uint32_t>> edges;  // (edge key, triangle)
-    for (std::uint32_t t = 0; t < n; ++t) {
-        if (gone[t]) continue;
-        const std::array<std::uint32_t, 3>& v = mesh.triangles[t];
+    const std::size_t vertex_count = mesh.vertices.size();
+    auto each_edge = [&](std::uint32_t t, auto&& f) {
+        const Tri& v = mesh.triangles[t];
         for (int k = 0; k < 3; ++k) {
             const std::uint32_t a = v[k], b = v[(k + 1) % 3];
-            if (mesh.vertices[a].z != mesh.vertices[b].z) continue;
-            edges.push_back({(static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b), t});
+            if (mesh.vertices[a].z == mesh.vertices[b].z) f(std::min(a, b), std::max(a, b));
         }
+    };
+    std::vector<std::uint32_t> begin(vertex_count + 1, 0);
+    for (std::uint32_t t = 0; t < n; ++t)
+        each_edge(t, [&](std::uint32_t a, std::uint32_t) { ++begin[a + 1]; });
+    for (std::size_t v = 0; v < vertex_count; ++v) begin[v + 1] += begin[v];
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> other(begin.back());  // (other end, triangle)
+    {
+        std::vector<std::uint32_t> fill(begin.begin(), begin.end() - 1);
+        for (std::uint32_t t = 0; t < n; ++t)
+            each_edge(t, [&](std::uint32_t a, std::uint32_t b) { other[fill[a]++] = {b, t}; });
     }
-    std::sort(edges.begin(), edges.end());
+    // Whether u is t with the opposite orientation (same vertex ids).
+    auto twins = [&](std::uint32_t t, std::uint32_t u) {
+        const Tri& a = mesh.triangles[t];
+        const Tri& b = mesh.triangles[u];
+        for (int r = 0; r < 3; ++r)
+            if (a[0] == b[r] && a[1] == b[(r + 2) % 3] && a[2] == b[(r + 1) % 3]) return true;
+        return false;
+    };
     std::vector<SharedEdge> out;
-    for (std::size_t i = 0; i < edges.size();) {
-        std::size_t j = i;
-        bool sides[2] = {false, false};
-        while (j < edges.size() && edges[j].first == edges[i].first)
-            sides[call_of[edges[j++].second] < nb ? 0 : 1] = true;
-        if (j - i > 2 && sides[0] && sides[1]) {
-            const std::uint32_t a = global[edges[i].first >> 32];
-            const std::uint32_t b = global[edges[i].first & 0xffffffffu];
-            SharedEdge e{std::min(a, b), std::max(a, b), {}};
-            for (std::size_t k = i; k < j; ++k) e.calls.push_back(call_of[edges[k].second]);
-            out.push_back(std::move(e));
+    std::vector<std::uint32_t> faces;
+    for (std::uint32_t v = 0; v < vertex_count; ++v) {
+        const auto b0 = other.begin() + begin[v], b1 = other.begin() + begin[v + 1];
+        if (b1 - b0 < 3) continue;
+        std::sort(b0, b1);
+        for (auto i = b0; i != b1;) {
+            auto j = i;
+            while (j != b1 && j->first == i->first) ++j;
+            if (j - i > 2) {
+                // Opposite twins of the two slabs (caps of one region from
+                // both sides) cancel in the assembly: leave them out.
+                faces.clear();
+                for (auto k = i; k != j; ++k) faces.push_back(k->second);
+                std::vector<std::uint8_t> gone(faces.size(), 0);
+                for (std::size_t x = 0; x < faces.size(); ++x)
+                    for (std::size_t y = x + 1; y < faces.size() && !gone[x]; ++y)
+                        if (!gone[y] && (call_of[faces[x]] < nb) != (call_of[faces[y]] < nb) &&
+                            twins(faces[x], faces[y]))
+                            gone[x] = gone[y] = 1;
+                SharedEdge e{std::min(global[v], global[i->first]),
+                             std::max(global[v], global[i->first]), {}};
+                bool sides[2] = {false, false};
+                for (std::size_t x = 0; x < faces.size(); ++x)
+                    if (!gone[x]) {
+                        e.calls.push_back(call_of[faces[x]]);
+                        sides[call_of[faces[x]] < nb ? 0 : 1] = true;
+                    }
+                if (e.calls.size() > 2 && sides[0] && sides[1]) out.push_back(std::move(e));
+            }
+            i = j;
         }
-        i = j;
     }
     return out;
 }
@@ -336,15 +347,19 @@ void settle_plane(const PreparedSlice* lo, const PreparedSlice* mid, const Prepa
     if (options.method != Method::ContourMapBG || !mid) return;
     const PlaneSlices ps{{lo, mid, hi}};
     std::vector<std::uint32_t> call_of, global;
+    std::vector<Box2> in_plane;
     for (bool first = true;; first = false) {
         const std::uint32_t nb = static_cast<std::uint32_t>(below.calls.size());
         const std::uint32_t total = nb + static_cast<std::uint32_t>(above.calls.size());
-        const TriangleMesh mesh = plane_mesh(ps, below, above, call_of, global);
+        const TriangleMesh mesh = plane_mesh(ps, below, above, call_of, global, in_plane);
         std::vector<std::uint8_t> side(total, 0);
         for (std::uint32_t c = nb; c < total; ++c) side[c] = 1;
         CrossingFilter filter;
         filter.side = &side;
         filter.skip_flat_pairs = true;
+        filter.xy = &in_plane;
+        filter.in_plane = true;
+        filter.plane_z = mid->slice->z;
         const CallCrossings cr = find_call_crossings(mesh, call_of, total, filter);
         std::vector<std::uint32_t> parent(total);
         for (std::uint32_t c = 0; c < total; ++c) parent[c] = c;
