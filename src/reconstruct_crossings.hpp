@@ -21,6 +21,29 @@ struct CallCrossings {
     std::uint64_t crossing_pairs = 0;  ///< of those, the ones that intersect
 };
 
+/// Which pairs find_call_crossings considers (default: every pair of calls).
+struct CrossingFilter {
+    /// When non-null, the side (0 or 1) of every call: only calls of
+    /// different sides are paired (the two slabs of one plane, settle_plane).
+    const std::vector<std::uint8_t>* side = nullptr;
+    /// Skip pairs of two triangles that both lie in one z plane: caps of
+    /// one region from both slabs, which the assembly cancels or removes
+    /// as flat parts.
+    bool skip_flat_pairs = false;
+    /// When non-null, the xy box of every triangle to filter with instead
+    /// of its own: it must hold every point where the triangle can meet a
+    /// triangle of another call (settle_plane: the triangle's part in the
+    /// slice plane, since the two slabs lie on either side of it).
+    const std::vector<Box2>* xy = nullptr;
+    /// When set, the calls of the two sides lie on either side of the
+    /// plane z = plane_z and meet only in it: a pair where one triangle's
+    /// part in the plane is an edge whose two corners are corners of the
+    /// other's part there (a contour edge both slabs use, a ridge on a cap
+    /// edge) meets only in that edge and is not tested.
+    bool in_plane = false;
+    double plane_z = 0.0;
+};
+
 /// The pairs of calls of one slab whose triangles intersect beyond shared
 /// corners and edges (triangles_intersect, exact). mesh holds the slab's
 /// triangles, call_of[t] the call of triangle t (< call_count). Two
@@ -34,6 +57,7 @@ struct CallCrossings {
 /// calls' boxes overlap.
 [[nodiscard]] CallCrossings find_call_crossings(const TriangleMesh& mesh,
                                                 const std::vector<std::uint32_t>& call_of,
-                                                std::uint32_t call_count);
+                                                std::uint32_t call_count,
+                                                const CrossingFilter& filter = {});
 
 }  // namespace cmbg::detail

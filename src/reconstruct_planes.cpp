@@ -1,0 +1,391 @@
+// reconstruct_planes.cpp — contacts between the two slabs of one slice
+// plane (reconstruct_planes.hpp), settled by uniting the calls involved.
+//
+// Why. The seed paper builds every slab on its own (3.2.5): each call
+// triangulates its subset of each slice's contours. Two slabs meeting at
+// slice p need not split slice p alike: e.g. femur N = 150, slice 1 has an
+// outer contour 0 and holes 1..4; slab (0, 1) caps the region with the
+// triangulation of {0, 1, 2, 3, 4}, while slab (1, 2) tiles the holes by
+// rule (ii) and builds its solid call over {0} alone, whose tube of slice
+// 2's new hole closes with a ridge edge of DT({0}) lying in plane 1, right
+// through the other slab's cap triangles. Each slab is consistent; the
+// union is not a solid. When both slabs see one subset T of slice p's
+// contours in one call each, both triangulate T the same way
+// (triangulate_subset is deterministic) and their in-plane edges and
+// triangles meet only in shared faces: a ridge on a cap edge is a shared
+// (non-manifold) edge, never a crossing.
+//
+// The same contact where the two triangulations agree already: a ridge of
+// one slab on an edge of the other's caps (or ridge), four faces at one
+// in-plane edge. repair_pinches splits most of these (the two sheets get
+// separate copies of the edge); where it cannot (its pairing at the
+// endpoints leaves the edge with more than two faces: femur N = 120, slice
+// 1), the edge counts as a contact too and its calls are united the same
+// way. Whether the repair can is decided by running it on the star of the
+// edge's endpoints, so edges it splits keep their output unchanged.
+//
+// How. The triangles of both slabs with an edge in the plane go into one
+// mesh, tagged with their call; find_call_crossings pairs only calls of
+// different slabs and skips flat-flat pairs (caps of one region from both
+// sides: cancelled or removed by the assembly). The crossing calls (and
+// those at unrepairable shared edges), plus
+// every call of either slab that shares a slice-p contour with them
+// (transitively), plus what close_classes needs so that each slab's part
+// is a region of the forests, become one call in each slab; both slabs are
+// rebuilt (rebuild_slab, with the in-slab fallback) and the plane tested
+// again, until nothing crosses or no call can be united any more. At worst
+// both slabs become direct BG at that plane, which has no such contact.
+// Planes without a contact (almost all) keep both slabs' output as built.
+//
+// A rebuilt slab below can touch its lower plane differently than before;
+// that plane was settled already and is not tested again (stream order:
+// plane p - 1 before plane p). The unions there are of calls sharing
+// slice-p contours; their other side changes only when those calls had
+// contours of slice p - 1 too.
+#include "reconstruct_planes.hpp"
+
+#include <algorithm>
+#include <cassert>
+
+#include "reconstruct_crossings.hpp"
+
+namespace cmbg::detail {
+namespace {
+
+using Tri = std::array<std::uint32_t, 3>;
+
+/// Union-find root (path halving).
+std::uint32_t root_of(std::vector<std::uint32_t>& parent, std::uint32_t c) {
+    while (parent[c] != c) c = parent[c] = parent[parent[c]];
+    return c;
+}
+
+/// Unites the classes of a and b (the smaller root wins); whether they were apart.
+bool join(std::vector<std::uint32_t>& parent, std::uint32_t a, std::uint32_t b) {
+    a = root_of(parent, a);
+    b = root_of(parent, b);
+    if (a == b) return false;
+    parent[std::max(a, b)] = std::min(a, b);
+    return true;
+}
+
+/// The slices of the two slabs and where their global vertex ids start.
+struct PlaneSlices {
+    const PreparedSlice* s[3];  ///< lo, mid, hi (lo or hi may be null)
+    /// Which of the three slices holds global vertex g.
+    int slice_of(std::uint32_t g) const {
+        for (int k = 0; k < 3; ++k) {
+            if (!s[k]) continue;
+            const std::uint32_t n = static_cast<std::uint32_t>(s[k]->conforming.sub.points.size());
+            if (g >= s[k]->mesh_offset && g - s[k]->mesh_offset < n) return k;
+        }
+        assert(false && "vertex of no slice of the plane's slabs");
+        return 1;
+    }
+};
+
+/// The triangles of both slabs with at least two corners on slice mid, as
+/// one mesh at the slices' heights, the call of every triangle (calls of
+/// the slab below first, then those of the slab above), the global id of
+/// every vertex and the xy box of every triangle's part in the plane.
+TriangleMesh plane_mesh(const PlaneSlices& ps, const SlabBuild& below, const SlabBuild& above,
+                        std::vector<std::uint32_t>& call_of, std::vector<std::uint32_t>& global,
+                        std::vector<Box2>& in_plane) {
+    TriangleMesh mesh;
+    call_of.clear();
+    global.clear();
+    in_plane.clear();
+    std::vector<std::uint32_t> local[3];
+    for (int k = 0; k < 3; ++k)
+        if (ps.s[k]) local[k].assign(ps.s[k]->conforming.sub.points.size(), kNone);
+    auto vertex = [&](std::uint32_t g, int k) {
+        const std::uint32_t v = g - ps.s[k]->mesh_offset;
+        std::uint32_t& id = local[k][v];
+        if (id == kNone) {
+            id = static_cast<std::uint32_t>(mesh.vertices.size());
+            const Point2 p = ps.s[k]->conforming.sub.points[v];
+            mesh.vertices.push_back({p.x, p.y, ps.s[k]->slice->z});
+            global.push_back(g);
+        }
+        return id;
+    };
+    const std::uint32_t nb = static_cast<std::uint32_t>(below.calls.size());
+    for (int side = 0; side < 2; ++side) {
+        const SlabBuild& b = side == 0 ? below : above;
+        for (std::uint32_t c = 0; c < b.calls.size(); ++c)
+            for (const Tri& t : b.calls[c].tris) {
+                int k[3], on_mid = 0;
+                for (int j = 0; j < 3; ++j) on_mid += (k[j] = ps.slice_of(t[j])) == 1;
+                if (on_mid < 2) continue;  // touches the plane at a corner at most
+                const Tri m = {vertex(t[0], k[0]), vertex(t[1], k[1]), vertex(t[2], k[2])};
+                mesh.triangles.push_back(m);
+                call_of.push_back(side == 0 ? c : nb + c);
+                // The two slabs lie on either side of the plane: they can
+                // meet only in it, in this triangle's edge or face there.
+                Box2 box;
+                for (int j = 0; j < 3; ++j)
+                    if (k[j] == 1) box.add(Point2{mesh.vertices[m[j]].x, mesh.vertices[m[j]].y});
+                in_plane.push_back(box);
+            }
+    }
+    return mesh;
+}
+
+/// An in-plane edge (global vertex ids a < b) with more than two faces from
+/// both slabs, and the calls of those faces.
+struct SharedEdge {
+    std::uint32_t a, b;
+    std::vector<std::uint32_t> calls;  ///< combined call indices
+};
+
+/// The point of global vertex g.
+Point3 point_of(const PlaneSlices& ps, std::uint32_t g) {
+    const PreparedSlice* s = ps.s[ps.slice_of(g)];
+    const Point2 p = s->conforming.sub.points[g - s->mesh_offset];
+    return {p.x, p.y, s->slice->z};
+}
+
+/// The shared edges that repair_pinches would leave with more than two
+/// faces. The repair decides at each endpoint from the faces around it
+/// (their angles about the edge, and the fans they form), all of which
+/// come from the two slabs: so it is run on the star of both endpoints
+/// (every triangle of the two slabs at a or b) and the edge's faces are
+/// counted after it. One pass over the slabs' triangles for all edges.
+std::vector<SharedEdge> unrepairable(const PlaneSlices& ps, const SlabBuild& below,
+                                     const SlabBuild& above, std::vector<SharedEdge> edges) {
+    if (edges.empty()) return edges;
+    std::vector<std::uint32_t> ends;
+    for (const SharedEdge& e : edges) ends.insert(ends.end(), {e.a, e.b});
+    std::sort(ends.begin(), ends.end());
+    ends.erase(std::unique(ends.begin(), ends.end()), ends.end());
+    std::vector<std::pair<std::uint32_t, Tri>> at;  // (endpoint, triangle at it)
+    for (const SlabBuild* b : {&below, &above})
+        for (const SlabCall& c : b->calls)
+            for (const Tri& t : c.tris)
+                for (std::uint32_t v : t)
+                    if (std::binary_search(ends.begin(), ends.end(), v)) at.push_back({v, t});
+    std::sort(at.begin(), at.end());
+    auto range = [&](std::uint32_t v) {
+        return std::equal_range(at.begin(), at.end(), std::pair<std::uint32_t, Tri>{v, Tri{0, 0, 0}},
+                                [](const auto& x, const auto& y) { return x.first < y.first; });
+    };
+    std::vector<SharedEdge> out;
+    for (SharedEdge& e : edges) {
+        std::vector<Tri> tris;
+        for (std::uint32_t v : {e.a, e.b}) {
+            const auto r = range(v);
+            for (auto it = r.first; it != r.second; ++it) tris.push_back(it->second);
+        }
+        std::sort(tris.begin(), tris.end());
+        tris.erase(std::unique(tris.begin(), tris.end()), tris.end());
+        TriangleMesh star;
+        std::vector<std::uint32_t> ids;  // star vertex -> global id, sorted after the pass
+        for (const Tri& t : tris) ids.insert(ids.end(), t.begin(), t.end());
+        std::sort(ids.begin(), ids.end());
+        ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+        auto id = [&](std::uint32_t g) {
+            return static_cast<std::uint32_t>(std::lower_bound(ids.begin(), ids.end(), g) - ids.begin());
+        };
+        for (std::uint32_t g : ids) star.vertices.push_back(point_of(ps, g));
+        for (const Tri& t : tris) star.triangles.push_back({id(t[0]), id(t[1]), id(t[2])});
+        (void)repair_pinches(star);  // copies get new ids: faces still on (a, b) were not split off
+        const std::uint32_t sa = id(e.a), sb = id(e.b);
+        std::uint32_t faces = 0;
+        for (const Tri& t : star.triangles) {
+            int hits = 0;
+            for (std::uint32_t v : t) hits += (v == sa) + (v == sb);
+            faces += hits == 2;
+        }
+        if (faces > 2) out.push_back(std::move(e));
+    }
+    return out;
+}
+
+/// The in-plane edges with more than two faces from both slabs: e.g. a
+/// ridge of one slab on a cap or ridge edge of the other (the contact when
+/// both triangulations agree there), once pairs of opposite
+/// twin triangles (caps of one region from both sides, cancelled by the
+/// assembly) are left out. O(n + V) for the plane mesh's n triangles and V
+/// vertices (plus small sorts per vertex).
+std::vector<SharedEdge> shared_edges(const TriangleMesh& mesh, const std::vector<std::uint32_t>& call_of,
+                                     const std::vector<std::uint32_t>& global, std::uint32_t nb) {
+    // In-plane edges (both ends at one height), bucketed by their smaller
+    // endpoint (a counting sort), each bucket sorted by the other end.
+    const std::uint32_t n = static_cast<std::uint32_t>(mesh.triangles.size());
+    const std::size_t vertex_count = mesh.vertices.size();
+    auto each_edge = [&](std::uint32_t t, auto&& f) {
+        const Tri& v = mesh.triangles[t];
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t a = v[k], b = v[(k + 1) % 3];
+            if (mesh.vertices[a].z == mesh.vertices[b].z) f(std::min(a, b), std::max(a, b));
+        }
+    };
+    std::vector<std::uint32_t> begin(vertex_count + 1, 0);
+    for (std::uint32_t t = 0; t < n; ++t)
+        each_edge(t, [&](std::uint32_t a, std::uint32_t) { ++begin[a + 1]; });
+    for (std::size_t v = 0; v < vertex_count; ++v) begin[v + 1] += begin[v];
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> other(begin.back());  // (other end, triangle)
+    {
+        std::vector<std::uint32_t> fill(begin.begin(), begin.end() - 1);
+        for (std::uint32_t t = 0; t < n; ++t)
+            each_edge(t, [&](std::uint32_t a, std::uint32_t b) { other[fill[a]++] = {b, t}; });
+    }
+    // Whether u is t with the opposite orientation (same vertex ids).
+    auto twins = [&](std::uint32_t t, std::uint32_t u) {
+        const Tri& a = mesh.triangles[t];
+        const Tri& b = mesh.triangles[u];
+        for (int r = 0; r < 3; ++r)
+            if (a[0] == b[r] && a[1] == b[(r + 2) % 3] && a[2] == b[(r + 1) % 3]) return true;
+        return false;
+    };
+    std::vector<SharedEdge> out;
+    std::vector<std::uint32_t> faces;
+    for (std::uint32_t v = 0; v < vertex_count; ++v) {
+        const auto b0 = other.begin() + begin[v], b1 = other.begin() + begin[v + 1];
+        if (b1 - b0 < 3) continue;
+        std::sort(b0, b1);
+        for (auto i = b0; i != b1;) {
+            auto j = i;
+            while (j != b1 && j->first == i->first) ++j;
+            if (j - i > 2) {
+                // Opposite twins of the two slabs (caps of one region from
+                // both sides) cancel in the assembly: leave them out.
+                faces.clear();
+                for (auto k = i; k != j; ++k) faces.push_back(k->second);
+                std::vector<std::uint8_t> gone(faces.size(), 0);
+                for (std::size_t x = 0; x < faces.size(); ++x)
+                    for (std::size_t y = x + 1; y < faces.size() && !gone[x]; ++y)
+                        if (!gone[y] && (call_of[faces[x]] < nb) != (call_of[faces[y]] < nb) &&
+                            twins(faces[x], faces[y]))
+                            gone[x] = gone[y] = 1;
+                SharedEdge e{std::min(global[v], global[i->first]),
+                             std::max(global[v], global[i->first]), {}};
+                bool sides[2] = {false, false};
+                for (std::size_t x = 0; x < faces.size(); ++x)
+                    if (!gone[x]) {
+                        e.calls.push_back(call_of[faces[x]]);
+                        sides[call_of[faces[x]] < nb ? 0 : 1] = true;
+                    }
+                if (e.calls.size() > 2 && sides[0] && sides[1]) out.push_back(std::move(e));
+            }
+            i = j;
+        }
+    }
+    return out;
+}
+
+/// Grows the classes of the crossing calls (combined index: below's calls,
+/// then above's at nb + c) until each holds, on each side, every call that
+/// owns a slice-mid contour of the class, and each side's part is closed
+/// upwards (close_classes). Classes without a crossing stay single calls.
+void grow_classes(const PlaneSlices& ps, const SlabBuild& below, const SlabBuild& above,
+                  std::vector<std::uint32_t>& parent) {
+    const std::uint32_t nb = static_cast<std::uint32_t>(below.calls.size());
+    const std::size_t contours = ps.s[1]->forest.nodes.size();
+    std::vector<std::uint32_t> own_below(contours, kNone), own_above(contours, kNone);
+    for (std::uint32_t c = 0; c < nb; ++c)
+        for (std::uint32_t x : below.calls[c].upper) own_below[x] = c;
+    for (std::uint32_t c = 0; c < above.calls.size(); ++c)
+        for (std::uint32_t x : above.calls[c].lower) own_above[x] = nb + c;
+    const std::uint32_t total = static_cast<std::uint32_t>(parent.size());
+    std::vector<std::uint8_t> active(total, 0);  // per root: holds a crossing
+    for (std::uint32_t c = 0; c < total; ++c)
+        if (root_of(parent, c) != c) active[c] = active[root_of(parent, c)] = 1;
+    auto unite_active = [&](std::uint32_t a, std::uint32_t b) {
+        if (!join(parent, a, b)) return false;
+        active[root_of(parent, a)] = 1;
+        return true;
+    };
+    for (bool changed = true; changed;) {
+        changed = false;
+        for (std::size_t x = 0; x < contours; ++x) {
+            // Mapping invariant: every contour is in exactly one call of each slab.
+            assert(own_below[x] != kNone && own_above[x] != kNone);
+            const std::uint32_t a = root_of(parent, own_below[x]), b = root_of(parent, own_above[x]);
+            if (a != b && (active[a] || active[b])) changed |= unite_active(a, b);
+        }
+        for (int side = 0; side < 2; ++side) {
+            const SlabBuild& build = side == 0 ? below : above;
+            const std::uint32_t base = side == 0 ? 0 : nb;
+            const std::uint32_t n = static_cast<std::uint32_t>(build.calls.size());
+            std::vector<std::uint32_t> local(n), first(total, kNone);
+            for (std::uint32_t c = 0; c < n; ++c) {
+                std::uint32_t& f = first[root_of(parent, base + c)];
+                if (f == kNone) f = c;
+                local[c] = f;  // a class's calls point to its first call of this side
+            }
+            if (!close_classes(side == 0 ? ps.s[0] : ps.s[1], side == 0 ? ps.s[1] : ps.s[2], build,
+                               local))
+                continue;
+            for (std::uint32_t c = 0; c < n; ++c)
+                changed |= unite_active(base + c, base + root_of(local, c));
+        }
+    }
+}
+
+/// The classes of `parent` restricted to one side, as a union-find over
+/// that side's calls; whether any class has two or more of them.
+bool side_classes(std::vector<std::uint32_t>& parent, std::uint32_t base, std::uint32_t n,
+                  std::vector<std::uint32_t>& local) {
+    local.assign(n, 0);
+    std::vector<std::uint32_t> first(parent.size(), kNone);
+    bool any = false;
+    for (std::uint32_t c = 0; c < n; ++c) {
+        std::uint32_t& f = first[root_of(parent, base + c)];
+        if (f == kNone) f = c;
+        else any = true;
+        local[c] = f;
+    }
+    return any;
+}
+
+}  // namespace
+
+void settle_plane(const PreparedSlice* lo, const PreparedSlice* mid, const PreparedSlice* hi,
+                  const ReconstructOptions& options, SlabReport& below_report, SlabBuild& below,
+                  SlabReport& above_report, SlabBuild& above) {
+    if (options.method != Method::ContourMapBG || !mid) return;
+    const PlaneSlices ps{{lo, mid, hi}};
+    std::vector<std::uint32_t> call_of, global;
+    std::vector<Box2> in_plane;
+    for (bool first = true;; first = false) {
+        const std::uint32_t nb = static_cast<std::uint32_t>(below.calls.size());
+        const std::uint32_t total = nb + static_cast<std::uint32_t>(above.calls.size());
+        const TriangleMesh mesh = plane_mesh(ps, below, above, call_of, global, in_plane);
+        std::vector<std::uint8_t> side(total, 0);
+        for (std::uint32_t c = nb; c < total; ++c) side[c] = 1;
+        CrossingFilter filter;
+        filter.side = &side;
+        filter.skip_flat_pairs = true;
+        filter.xy = &in_plane;
+        filter.in_plane = true;
+        filter.plane_z = mid->slice->z;
+        const CallCrossings cr = find_call_crossings(mesh, call_of, total, filter);
+        std::vector<std::uint32_t> parent(total);
+        for (std::uint32_t c = 0; c < total; ++c) parent[c] = c;
+        for (const auto& [a, b] : cr.calls) (void)join(parent, a, b);
+        // Shared edges the pinch repair splits are left to it (no output
+        // changes there); the others are contacts like crossings.
+        const std::vector<SharedEdge> stuck =
+            unrepairable(ps, below, above, shared_edges(mesh, call_of, global, nb));
+        for (const SharedEdge& e : stuck)
+            for (std::uint32_t c : e.calls) (void)join(parent, e.calls[0], c);
+        if (first) {
+            below_report.contact_pairs = cr.crossing_pairs;
+            below_report.contact_edges = stuck.size();
+        }
+        if (cr.calls.empty() && stuck.empty()) return;
+        grow_classes(ps, below, above, parent);
+        std::vector<std::uint32_t> local;
+        bool changed = false;
+        if (side_classes(parent, 0, nb, local))
+            changed |= rebuild_slab(lo, mid, options, local, below_report, below);
+        if (side_classes(parent, nb, total - nb, local))
+            changed |= rebuild_slab(mid, hi, options, local, above_report, above);
+        // Nothing left to unite: both slabs hold the touched contours in one
+        // call each; what still crosses is left to the final check.
+        if (!changed) return;
+    }
+}
+
+}  // namespace cmbg::detail
