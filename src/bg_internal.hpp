@@ -127,33 +127,62 @@ inline unsigned lifted_pattern(const Point3* const p[5]) {
     return m;
 }
 
+/// The filter above with the four points r1, r2, s1, r3 fixed and s2
+/// free: their differences, minors and lifts are computed once, and each
+/// sign() repeats only the terms of s2, every value rounded exactly as in
+/// one whole evaluation. The slab builder compares many candidates s2
+/// against one sphere this way (bg_tetra.cpp: a face and the same-plane
+/// apex, the candidates on the other plane).
+class LiftedSphereFilter {
+public:
+    LiftedSphereFilter() = default;
+    /// r1, r2, s1, r3 as in the formula above; sign: kLiftedInsphere's.
+    LiftedSphereFilter(const Point3& r1, const Point3& r2, const Point3& s1, const Point3& r3,
+                       int sign)
+        : ox_(r3.x), oy_(r3.y), ax_(r1.x - ox_), ay_(r1.y - oy_), bx_(r2.x - ox_),
+          by_(r2.y - oy_), sign_(sign) {
+        const double cx = s1.x - ox_, cy = s1.y - oy_;
+        const double axby = ax_ * by_, bxay = bx_ * ay_;
+        const double axcy = ax_ * cy, cxay = cx * ay_;
+        const double bxcy = bx_ * cy, cxby = cx * by_;
+        ab_ = axby - bxay;
+        ac_ = axcy - cxay;
+        bc_ = bxcy - cxby;
+        la_ = ax_ * ax_ + ay_ * ay_;
+        lb_ = bx_ * bx_ + by_ * by_;
+        lc_ = cx * cx + cy * cy;
+        lab_ = la_ + lb_;
+        lalb2_ = 2.0 * (la_ * lb_);
+    }
+    /// The sign of insphere with s2 = d when certain (true), else false.
+    bool sign(const Point3& d, Sign& out) const {
+        const double dx = d.x - ox_, dy = d.y - oy_;
+        const double axdy = ax_ * dy, dxay = dx * ay_;
+        const double bxdy = bx_ * dy, dxby = dx * by_;
+        const double ad = axdy - dxay, bd = bxdy - dxby;
+        const double ld = dx * dx + dy * dy;
+        const double det = ((ld - lc_) * ab_ + lb_ * (ac_ - ad)) + la_ * (bd - bc_);
+        const double permanent = lab_ * (lc_ + ld) + lalb2_;
+        const double mass = 1.0 + 3.0 * (lab_ + (lc_ + ld));
+        Sign s;
+        if (!filter_sign(det, permanent, kLiftedInsphereBound, mass, s)) return false;
+        out = sign_ > 0 ? s : negate(s);
+        return true;
+    }
+
+private:
+    double ox_ = 0, oy_ = 0, ax_ = 0, ay_ = 0, bx_ = 0, by_ = 0;
+    double ab_ = 0, ac_ = 0, bc_ = 0, la_ = 0, lb_ = 0, lc_ = 0, lab_ = 0, lalb2_ = 0;
+    int sign_ = 0;
+};
+
 /// The filter of insphere(p[0], .., p[4]) on lifted points split 3 + 2
 /// (the formula and bound above): stores the sign and returns true when it
 /// is certain, false when the exact stage must decide.
 inline bool lifted_insphere_filter(const Point3* const p[5], const LiftedInsphereCase& k,
                                    Sign& out) {
-    const Point3& o = *p[k.pos[4]];
-    const double ax = p[k.pos[0]]->x - o.x, ay = p[k.pos[0]]->y - o.y;
-    const double bx = p[k.pos[1]]->x - o.x, by = p[k.pos[1]]->y - o.y;
-    const double cx = p[k.pos[2]]->x - o.x, cy = p[k.pos[2]]->y - o.y;
-    const double dx = p[k.pos[3]]->x - o.x, dy = p[k.pos[3]]->y - o.y;
-    const double axby = ax * by, bxay = bx * ay;
-    const double axcy = ax * cy, cxay = cx * ay;
-    const double axdy = ax * dy, dxay = dx * ay;
-    const double bxcy = bx * cy, cxby = cx * by;
-    const double bxdy = bx * dy, dxby = dx * by;
-    const double ab = axby - bxay, ac = axcy - cxay, ad = axdy - dxay;
-    const double bc = bxcy - cxby, bd = bxdy - dxby;
-    const double la = ax * ax + ay * ay, lb = bx * bx + by * by;
-    const double lc = cx * cx + cy * cy, ld = dx * dx + dy * dy;
-    const double det = ((ld - lc) * ab + lb * (ac - ad)) + la * (bd - bc);
-    const double lab = la + lb;
-    const double permanent = lab * (lc + ld) + 2.0 * (la * lb);
-    const double mass = 1.0 + 3.0 * (lab + (lc + ld));
-    Sign s;
-    if (!filter_sign(det, permanent, kLiftedInsphereBound, mass, s)) return false;
-    out = k.sign > 0 ? s : negate(s);
-    return true;
+    const LiftedSphereFilter f(*p[k.pos[0]], *p[k.pos[1]], *p[k.pos[2]], *p[k.pos[4]], k.sign);
+    return f.sign(*p[k.pos[3]], out);
 }
 
 /// insphere_sos on lifted slab points (z = 0 or 1; lower_pattern must be

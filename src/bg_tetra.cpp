@@ -27,6 +27,12 @@
 //     determinants: lifted_insphere_sos (bg_internal.hpp) filters that with
 //     its own error bound, 18 products instead of 40, and leaves everything
 //     else to insphere_sos (265 -> ~90 instructions per call);
+//   - while a wrap's best candidate is still the same-plane apex (two
+//     thirds of the insphere calls), every comparison is against the one
+//     sphere through the face and the apex: LiftedSphereFilter computes its
+//     terms once and each candidate costs only its own (the same rounded
+//     values, so the same decisions; build_slab_tetrahedra 1.37 -> 1.16 G
+//     instructions on syn0);
 //   - lifted coordinates and ranks are flat arrays built once;
 //   - a T12 is found by the chain of T12 over its lower edge (flat arrays,
 //     a few entries) instead of a hash map keyed by the edge pair;
@@ -227,6 +233,30 @@ private:
                                            &out_.counters) == Sign::Positive;
     }
 
+    /// The filter of inside(a, b, c, d, v) for every v in the two-point
+    /// plane of the five (pattern as inside()'s, v's bit included): the
+    /// terms of a, b, c, d computed once (LiftedSphereFilter).
+    detail::LiftedSphereFilter sphere_of(std::uint32_t a, std::uint32_t b, std::uint32_t c,
+                                         std::uint32_t d, unsigned pattern) const {
+        const std::uint32_t arg[4] = {a, b, c, d};
+        const detail::LiftedInsphereCase& k = detail::kLiftedInsphere.entry[pattern & 31u];
+        assert(k.sign != 0 && k.pos[3] == 4);  // a 3 + 2 split, v the second minority point
+        return detail::LiftedSphereFilter(p_[arg[k.pos[0]]], p_[arg[k.pos[1]]], p_[arg[k.pos[2]]],
+                                          p_[arg[k.pos[4]]], k.sign);
+    }
+    /// inside(a, b, c, d, v) with sphere = sphere_of(a, b, c, d, ..): the
+    /// same decision (the exact stage when the filter is uncertain).
+    bool inside_sphere(const detail::LiftedSphereFilter& sphere, std::uint32_t a, std::uint32_t b,
+                       std::uint32_t c, std::uint32_t d, std::uint32_t v) {
+        Sign s;
+        if (sphere.sign(p_[v], s)) {
+            ++out_.counters.insphere_calls;
+            return s == Sign::Positive;
+        }
+        return insphere_sos(p_[a], p_[b], p_[c], p_[d], p_[v], rank_[a], rank_[b], rank_[c],
+                            rank_[d], rank_[v], &out_.counters) == Sign::Positive;
+    }
+
     /// Appends a tetrahedron (and its empty T12 chain link).
     std::uint32_t add(const SlabTet& t) {
         const auto j = static_cast<std::uint32_t>(out_.tets.size());
@@ -377,13 +407,20 @@ private:
         const unsigned v_bit = two_lower ? 0u : 16u;
         const std::uint32_t sl = single - other_off;
         const Sign far_sign = near > 0 ? Sign::Negative : Sign::Positive;
+        // While the best is the apex, every comparison is against one sphere
+        // (the face's and the apex's), v in the two-point plane: its filter
+        // terms once. The best never goes back to the apex plane.
+        detail::LiftedSphereFilter apex_sphere;
+        if (best_same) apex_sphere = sphere_of(g0, g1, g2, best, face_bits | (two_lower ? 8u : 0u) | v_bit);
         for (std::uint32_t k = other_adj.start[sl]; k < other_adj.start[sl + 1]; ++k) {
             const std::uint32_t v = other_off + other_adj.neighbor[k];
             if (v == x) continue;
             const Sign side = cross_sign(pt, ph, ps, xy(v), &out_.counters);
             if (side != far_sign) continue;
             const unsigned bits = face_bits | (best_same == two_lower ? 8u : 0u) | v_bit;
-            if (best == kNone || inside(g0, g1, g2, best, v, bits)) {
+            if (best == kNone ||
+                (best_same ? inside_sphere(apex_sphere, g0, g1, g2, best, v)
+                           : inside(g0, g1, g2, best, v, bits))) {
                 best = v;
                 best_ref = other_adj.edge[k];
                 best_same = false;

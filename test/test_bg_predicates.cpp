@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "../src/bg_internal.hpp"
+#include "oracle/bg_lifted_filter_reference.hpp"
 #include "test_rng.hpp"
 
 using namespace cmbg;
@@ -247,6 +248,61 @@ TEST_CASE("lifted insphere: random points at scales 2^-500 .. 2^500, subnormal a
     }
     report("scaled", t);
     expect_family(t, true, true);
+}
+
+TEST_CASE("lifted insphere: one LiftedSphereFilter, many fifth points (the builder's apex sphere)") {
+    // Four points fixed (a face and its apex on a grid or random), the fifth
+    // in the two-point plane varying: the reused filter is certain exactly
+    // when the first version (one whole evaluation per five points,
+    // test/oracle) is, with its sign, and that is the exact insphere's.
+    testrng::SplitMix64 rng(909);
+    int decided = 0, undecided = 0, calls = 0;
+    for (int c = 0; c < kCasesPerFamily / 16; ++c) {
+        const bool grid = rng.below(2) == 0;
+        const double scale = std::ldexp(1.0, rng.integer(-40, 40));
+        auto point = [&]() -> Point2 {
+            if (grid) return {scale * rng.integer(0, 3), scale * rng.integer(0, 3)};
+            return {scale * rng.uniform(), scale * rng.uniform()};
+        };
+        // A 3 + 2 pattern with point 4 in the minority plane.
+        unsigned m;
+        for (;;) {
+            m = static_cast<unsigned>(rng.below(32));
+            int lower = 0;
+            for (int i = 0; i < 5; ++i) lower += (m >> i) & 1u;
+            const bool four_lower = (m >> 4) & 1u;
+            if ((lower == 2 && four_lower) || (lower == 3 && !four_lower)) break;
+        }
+        Point3 p[5];
+        for (int i = 0; i < 4; ++i) {
+            const Point2 q = point();
+            p[i] = {q.x, q.y, ((m >> i) & 1u) ? 0.0 : 1.0};
+        }
+        const detail::LiftedInsphereCase& k = detail::kLiftedInsphere.entry[m];
+        REQUIRE(k.sign != 0);
+        REQUIRE(k.pos[3] == 4);
+        const detail::LiftedSphereFilter sphere(p[k.pos[0]], p[k.pos[1]], p[k.pos[2]], p[k.pos[4]], k.sign);
+        for (int j = 0; j < 16; ++j) {
+            const Point2 q = point();
+            p[4] = {q.x, q.y, ((m >> 4) & 1u) ? 0.0 : 1.0};
+            const Point3* const pp[5] = {&p[0], &p[1], &p[2], &p[3], &p[4]};
+            Sign once = Sign::Zero, whole = Sign::Zero;
+            const bool a = sphere.sign(p[4], once);
+            const bool b = detail::lifted_insphere_filter_reference(pp, k, whole);
+            ++calls;
+            CHECK(a == b);
+            if (!a) {
+                ++undecided;
+                continue;
+            }
+            ++decided;
+            CHECK(once == whole);
+            CHECK(once == insphere(p[0], p[1], p[2], p[3], p[4]));
+        }
+    }
+    MESSAGE("apex sphere: " << calls << " calls, " << decided << " decided, " << undecided << " left to the exact stage");
+    CHECK(decided > 0);
+    CHECK(undecided > 0);  // the grids' exact ties
 }
 
 }  // TEST_SUITE
