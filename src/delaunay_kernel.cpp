@@ -3,7 +3,11 @@
 // (conventions in delaunay_kernel.hpp and delaunay.hpp).
 //
 // Every decision is exact: orient2d for the walk and the ghost "circles",
-// incircle_sos (vertex ids as perturbation indices) for real flips.
+// incircle_sos (vertex ids as perturbation indices) for real flips. Both go
+// through the box filter first (BoxFilter, delaunay_kernel.hpp: one error
+// bound for all the points of the kernel's box instead of a permanent per
+// call), which decides only where the full filter would decide the same
+// (must_flip 431 -> 357 M instructions on syn0).
 #include "delaunay_kernel.hpp"
 
 #include <algorithm>
@@ -18,6 +22,26 @@ namespace {
 enum class Where { Inside, OnEdge, OnVertex, Outside };
 
 }  // namespace
+
+void BoxFilter::set(const Box2& box) {
+    orient2d_err = incircle_err = kInfinity;
+    if (box.empty()) return;
+    // The larger side, rounded: no rounded difference of two points in the box exceeds it.
+    const double d = std::max(box.hi.x - box.lo.x, box.hi.y - box.lo.y);
+    const double d2 = d * d;  // bounds every rounded product of two differences
+    // orient2d: permanent |l| + |r| <= d2 + d2; underflow mass 1.
+    const double p2 = 2.0 * d2;
+    if (std::isfinite(p2) && p2 >= detail::kMinPermanent && detail::kUnderflowMassScale <= p2)
+        orient2d_err = detail::kOrient2dBound * p2;
+    // incircle: each lift and each (|x| + |y|) of a minor <= 2 d2, a term
+    // <= 4 d2^2, the permanent <= (4 + 4) d2^2 + 4 d2^2 = 12 d2^2 rounded;
+    // mass = (1 + lifts) + |minors| <= (1 + 6 d2) + 6 d2, rounded as that.
+    const double p4 = 12.0 * (d2 * d2);
+    const double six = 6.0 * d2;
+    const double mass = (1.0 + six) + six;
+    if (std::isfinite(p4) && p4 >= detail::kMinPermanent && mass * detail::kUnderflowMassScale <= p4)
+        incircle_err = detail::kIncircleBound * p4;
+}
 
 DelaunayKernel::DelaunayKernel(std::size_t point_count, bool tracking)
     : point_count_(point_count), track_(tracking) {}
@@ -58,6 +82,9 @@ bool DelaunayKernel::build(const std::vector<Point2>& points, const std::vector<
     while (k < n && orient2d(p0, p1, points[order[k]], &counters.predicates) == Sign::Zero) ++k;
     if (k >= n) return false;
 
+    box_ = Box2{};
+    for (const VertexIndex v : order) box_.add(points[v]);
+    filter_.set(box_);
     pts_.reserve(n);
     gid_.reserve(n);
     tri_.reserve(6 * n + 12);
@@ -94,6 +121,9 @@ void DelaunayKernel::adopt(const std::vector<Point2>& points, Triangulation&& dt
     assert(dt.triangle_count() > 0 && dt.vertex_edge.size() == points.size());
     const std::size_t n = points.size();
     pts_ = points;
+    box_ = Box2{};
+    for (const Point2 p : points) box_.add(p);
+    filter_.set(box_);
     gid_.resize(n);
     for (std::size_t v = 0; v < n; ++v) gid_[v] = static_cast<VertexIndex>(v);
     if (n > point_count_) point_count_ = n;
@@ -127,6 +157,7 @@ void DelaunayKernel::adopt(const std::vector<Point2>& points, Triangulation&& dt
 InsertResult DelaunayKernel::insert(VertexIndex gv, Point2 p, HalfedgeIndex hint) {
     removed_.clear();
     PredicateCounters* pc = &counters.predicates;
+    cover(p);
 
     // Visibility walk. Start in a real triangle.
     TriangleIndex t = hint == kNone ? last_ : triangle_of(hint);
@@ -151,7 +182,7 @@ InsertResult DelaunayKernel::insert(VertexIndex gv, Point2 p, HalfedgeIndex hint
             const int k = (first + j) % 3;
             const HalfedgeIndex e = 3 * t + k;
             if (e == entry) continue;  // p is strictly on the inner side of it
-            s[k] = orient2d(pts_[tri_[e]], pts_[tri_[next_halfedge(e)]], p, pc);
+            s[k] = filter_.orient2d(pts_[tri_[e]], pts_[tri_[next_halfedge(e)]], p, pc);
             if (s[k] == Sign::Negative) {
                 entry = twin_[e];
                 t = triangle_of(entry);
@@ -277,12 +308,12 @@ bool DelaunayKernel::must_flip(HalfedgeIndex e, VertexIndex p) {
     // Points exactly on the hull line but outside the hull edge keep that
     // edge (collinear hull vertices); a point on the edge itself was split
     // into it by the walk, so "strictly beyond" is the whole test.
-    if (a == kGhost) return orient2d(pts_[q], pts_[b], pts_[p], pc) == Sign::Positive;
-    if (b == kGhost) return orient2d(pts_[a], pts_[q], pts_[p], pc) == Sign::Positive;
-    // incircle_sos split in two: the inline filter (and exact stage), then
-    // the perturbation only for an exact tie.
+    if (a == kGhost) return filter_.orient2d(pts_[q], pts_[b], pts_[p], pc) == Sign::Positive;
+    if (b == kGhost) return filter_.orient2d(pts_[a], pts_[q], pts_[p], pc) == Sign::Positive;
+    // incircle_sos split in two: the box filter, the inline filter (and
+    // exact stage), then the perturbation only for an exact tie.
     const Point2 pb = pts_[b], pa = pts_[a], pq = pts_[q], pp = pts_[p];
-    const Sign s = incircle(pb, pa, pq, pp, pc);
+    const Sign s = filter_.incircle(pb, pa, pq, pp, pc);
     if (s != Sign::Zero) return s == Sign::Positive;
     return incircle_tiebreak(pb, pa, pq, pp, gid_[b], gid_[a], gid_[q], gid_[p], pc) == Sign::Positive;
 }

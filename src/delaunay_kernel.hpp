@@ -20,6 +20,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #if defined(__linux__)
@@ -30,6 +31,55 @@
 
 namespace cmbg {
 namespace detail {
+
+/// Filters of orient2d and incircle for points of one box (a static
+/// filter, as CGAL's): with D the larger rounded side of the box, every
+/// rounded coordinate difference of two points in it is at most D, so the
+/// permanents that orient2d's and incircle's filters compute are at most
+/// 2 D^2 and 12 D^4 (each step of the permanent's evaluation rounded
+/// monotonically from these maxima, see set()), and their error bounds
+/// times those maxima bound the error of any call in the box: when the
+/// determinant exceeds that, its sign is certain without the permanent.
+/// The underflow terms are bounded the same way (the filters' "mass" at
+/// most 1 + 12 D^2 rounded upwards the same way). Otherwise (or when the
+/// box is too large, too small or not finite) the bound is infinite and
+/// every call takes the full filter. Only decides what the full filter
+/// would decide (the same signs, never a tie).
+struct BoxFilter {
+    static constexpr double kInfinity = std::numeric_limits<double>::infinity();
+    double orient2d_err = kInfinity;
+    double incircle_err = kInfinity;
+
+    /// Bounds for points in box.
+    void set(const Box2& box);
+    /// orient2d(a, b, c) for a, b, c in the box.
+    [[nodiscard]] Sign orient2d(Point2 a, Point2 b, Point2 c, PredicateCounters* counters) const {
+        const double detleft = (a.x - c.x) * (b.y - c.y);
+        const double detright = (a.y - c.y) * (b.x - c.x);
+        const double det = detleft - detright;
+        if (det > orient2d_err || -det > orient2d_err) {
+            if (counters) ++counters->orient2d_calls;
+            return det > 0 ? Sign::Positive : Sign::Negative;
+        }
+        return cmbg::orient2d(a, b, c, counters);
+    }
+    /// incircle(a, b, c, d) for a, b, c, d in the box.
+    [[nodiscard]] Sign incircle(Point2 a, Point2 b, Point2 c, Point2 d, PredicateCounters* counters) const {
+        const double adx = a.x - d.x, ady = a.y - d.y;
+        const double bdx = b.x - d.x, bdy = b.y - d.y;
+        const double cdx = c.x - d.x, cdy = c.y - d.y;
+        const double alift = adx * adx + ady * ady;
+        const double blift = bdx * bdx + bdy * bdy;
+        const double clift = cdx * cdx + cdy * cdy;
+        const double det = alift * (bdx * cdy - cdx * bdy) + blift * (cdx * ady - adx * cdy) +
+                           clift * (adx * bdy - bdx * ady);
+        if (det > incircle_err || -det > incircle_err) {
+            if (counters) ++counters->incircle_calls;
+            return det > 0 ? Sign::Positive : Sign::Negative;
+        }
+        return cmbg::incircle(a, b, c, d, counters);
+    }
+};
 
 /// The symbolic vertex at infinity of the ghost triangles.
 inline constexpr VertexIndex kGhost = 0xfffffffeu;
@@ -117,6 +167,12 @@ private:
     void set_vertex_edge(VertexIndex v, HalfedgeIndex e) {
         if (track_ && v != kGhost) vertex_edge_[v] = e;
     }
+    /// Grows box_ (and filter_) to hold p.
+    void cover(Point2 p) {
+        if (box_.contains(p)) return;
+        box_.add(p);
+        filter_.set(box_);
+    }
     /// Appends a local vertex for caller id v.
     VertexIndex add_local(VertexIndex v, Point2 p);
     void split_triangle(TriangleIndex t, VertexIndex p);
@@ -136,6 +192,8 @@ private:
     std::vector<HalfedgeIndex> stack_;
     std::vector<VertexIndex> removed_;
     TriangleIndex last_ = kNone;
+    Box2 box_;         ///< holds every point the predicates see (pts_ and the point being inserted)
+    BoxFilter filter_;  ///< for box_
 };
 
 /// Arrays at least this large are worth transparent huge pages.
