@@ -1,8 +1,10 @@
 // bg_internal.hpp — pieces shared by the files of the BG stage (not installed).
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 #include "cmbg/bg.hpp"
 
@@ -133,14 +135,17 @@ inline unsigned lifted_pattern(const Point3* const p[5]) {
 /// one whole evaluation. The slab builder compares many candidates s2
 /// against one sphere this way (bg_tetra.cpp: a face and the same-plane
 /// apex, the candidates on the other plane).
+//
+// box_err (optional): lifted_insphere_box_err of a box holding all five
+// points; a determinant beyond it is certain without the permanent.
 class LiftedSphereFilter {
 public:
     LiftedSphereFilter() = default;
     /// r1, r2, s1, r3 as in the formula above; sign: kLiftedInsphere's.
     LiftedSphereFilter(const Point3& r1, const Point3& r2, const Point3& s1, const Point3& r3,
-                       int sign)
+                       int sign, double box_err = std::numeric_limits<double>::infinity())
         : ox_(r3.x), oy_(r3.y), ax_(r1.x - ox_), ay_(r1.y - oy_), bx_(r2.x - ox_),
-          by_(r2.y - oy_), sign_(sign) {
+          by_(r2.y - oy_), box_err_(box_err), sign_(sign) {
         const double cx = s1.x - ox_, cy = s1.y - oy_;
         const double axby = ax_ * by_, bxay = bx_ * ay_;
         const double axcy = ax_ * cy, cxay = cx * ay_;
@@ -162,6 +167,10 @@ public:
         const double ad = axdy - dxay, bd = bxdy - dxby;
         const double ld = dx * dx + dy * dy;
         const double det = ((ld - lc_) * ab_ + lb_ * (ac_ - ad)) + la_ * (bd - bc_);
+        if (det > box_err_ || -det > box_err_) {
+            out = (det > 0) == (sign_ > 0) ? Sign::Positive : Sign::Negative;
+            return true;
+        }
         const double permanent = lab_ * (lc_ + ld) + lalb2_;
         const double mass = 1.0 + 3.0 * (lab_ + (lc_ + ld));
         Sign s;
@@ -173,8 +182,26 @@ public:
 private:
     double ox_ = 0, oy_ = 0, ax_ = 0, ay_ = 0, bx_ = 0, by_ = 0;
     double ab_ = 0, ac_ = 0, bc_ = 0, la_ = 0, lb_ = 0, lc_ = 0, lab_ = 0, lalb2_ = 0;
+    double box_err_ = std::numeric_limits<double>::infinity();
     int sign_ = 0;
 };
+
+/// An error bound of the filter above valid for all points of box (as the
+/// Delaunay kernel's BoxFilter): with d the larger rounded side, every
+/// rounded difference is at most d, each rounded lift at most 2 d^2, so the
+/// computed P' is at most (4 d^2)(4 d^2) + 2 (2 d^2)(2 d^2) = 24 d^4 and the
+/// mass at most 1 + 3 (8 d^2), each rounded upwards as computed here.
+/// Infinite (no use) when that is not finite or too small for the filter.
+inline double lifted_insphere_box_err(const Box2& box) {
+    if (box.empty()) return std::numeric_limits<double>::infinity();
+    const double d = std::max(box.hi.x - box.lo.x, box.hi.y - box.lo.y);
+    const double d2 = d * d;
+    const double p = 24.0 * (d2 * d2);
+    const double mass = 1.0 + 3.0 * (8.0 * d2);
+    if (!(std::isfinite(p) && p >= kMinPermanent && mass * kUnderflowMassScale <= p))
+        return std::numeric_limits<double>::infinity();
+    return kLiftedInsphereBound * p;
+}
 
 /// The filter of insphere(p[0], .., p[4]) on lifted points split 3 + 2
 /// (the formula and bound above): stores the sign and returns true when it

@@ -74,11 +74,18 @@ inline std::uint32_t canonical(const SliceTriangulation& t, std::uint32_t e) {
 
 /// Sign of the cross product (b - a) x (d - c), exactly: orient3d of a, b
 /// lifted to z = 0 and c, d lifted to z = 1 (expand its determinant along
-/// the z column). Filter: orient2d's, valid for this evaluation order.
-inline Sign cross_sign(Point2 a, Point2 b, Point2 c, Point2 d, PredicateCounters* counters) {
+/// the z column). Filter: orient2d's, valid for this evaluation order;
+/// first its bound for the slab's box (box_err: BoxFilter's orient2d_err,
+/// the same two products of two differences).
+inline Sign cross_sign(Point2 a, Point2 b, Point2 c, Point2 d, double box_err,
+                       PredicateCounters* counters) {
     const double left = (b.x - a.x) * (d.y - c.y);
     const double right = (b.y - a.y) * (d.x - c.x);
     const double det = left - right;
+    if (det > box_err || -det > box_err) {
+        ++counters->orient3d_calls;
+        return det > 0 ? Sign::Positive : Sign::Negative;
+    }
     const double permanent = std::fabs(left) + std::fabs(right);
     ++counters->orient3d_calls;
     Sign s;
@@ -178,6 +185,13 @@ public:
             p_.push_back({upper.points[g].x, upper.points[g].y, 1.0});
             rank_.push_back(rank_offset + upper.rank[g]);
         }
+        // Static filter bounds for the slab's points (projected: both slices).
+        Box2 box;
+        for (const Point3& q : p_) box.add(Point2{q.x, q.y});
+        detail::BoxFilter f;
+        f.set(box);
+        cross_err_ = f.orient2d_err;
+        sphere_err_ = detail::lifted_insphere_box_err(box);
     }
 
     SlabTetrahedra run() {
@@ -242,7 +256,7 @@ private:
         const detail::LiftedInsphereCase& k = detail::kLiftedInsphere.entry[pattern & 31u];
         assert(k.sign != 0 && k.pos[3] == 4);  // a 3 + 2 split, v the second minority point
         return detail::LiftedSphereFilter(p_[arg[k.pos[0]]], p_[arg[k.pos[1]]], p_[arg[k.pos[2]]],
-                                          p_[arg[k.pos[4]]], k.sign);
+                                          p_[arg[k.pos[4]]], k.sign, sphere_err_);
     }
     /// inside(a, b, c, d, v) with sphere = sphere_of(a, b, c, d, ..): the
     /// same decision (the exact stage when the filter is uncertain).
@@ -383,7 +397,7 @@ private:
         const std::uint32_t x = t.v[f];
         // near: +1 when the tetrahedron's own vertex x is left of the line.
         int near = 1;  // T1 / T2: x is the apex of he's own triangle, left of he
-        if (t.kind == TetKind::T12) near = to_int(cross_sign(pt, ph, ps, xy(x), &out_.counters));
+        if (t.kind == TetKind::T12) near = to_int(cross_sign(pt, ph, ps, xy(x), cross_err_, &out_.counters));
         assert(near != 0);
 
         std::uint32_t best = kNone, best_ref = kNone;
@@ -415,7 +429,7 @@ private:
         for (std::uint32_t k = other_adj.start[sl]; k < other_adj.start[sl + 1]; ++k) {
             const std::uint32_t v = other_off + other_adj.neighbor[k];
             if (v == x) continue;
-            const Sign side = cross_sign(pt, ph, ps, xy(v), &out_.counters);
+            const Sign side = cross_sign(pt, ph, ps, xy(v), cross_err_, &out_.counters);
             if (side != far_sign) continue;
             const unsigned bits = face_bits | (best_same == two_lower ? 8u : 0u) | v_bit;
             if (best == kNone ||
@@ -494,6 +508,8 @@ private:
     Adjacency adj_lo_, adj_hi_;
     std::vector<Point3> p_;            ///< slab vertex -> lifted coordinates
     std::vector<std::uint32_t> rank_;  ///< slab vertex -> perturbation rank
+    double cross_err_ = detail::BoxFilter::kInfinity;   ///< box filter bound of cross_sign
+    double sphere_err_ = detail::BoxFilter::kInfinity;  ///< and of the apex sphere
     SlabTetrahedra out_;
     std::vector<std::uint32_t> t12_head_;  ///< canonical lower halfedge -> a T12 over it
     std::vector<std::uint32_t> t12_next_;  ///< tetrahedron -> next T12 over its lower edge

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -252,9 +253,10 @@ TEST_CASE("lifted insphere: random points at scales 2^-500 .. 2^500, subnormal a
 
 TEST_CASE("lifted insphere: one LiftedSphereFilter, many fifth points (the builder's apex sphere)") {
     // Four points fixed (a face and its apex on a grid or random), the fifth
-    // in the two-point plane varying: the reused filter is certain exactly
-    // when the first version (one whole evaluation per five points,
-    // test/oracle) is, with its sign, and that is the exact insphere's.
+    // in the two-point plane varying: the reused filter (with or without the
+    // box bound) is certain wherever the first version (one whole
+    // evaluation per five points, test/oracle) is, with its sign, and
+    // whenever it is certain, its sign is the exact insphere's.
     testrng::SplitMix64 rng(909);
     int decided = 0, undecided = 0, calls = 0;
     for (int c = 0; c < kCasesPerFamily / 16; ++c) {
@@ -281,7 +283,12 @@ TEST_CASE("lifted insphere: one LiftedSphereFilter, many fifth points (the build
         const detail::LiftedInsphereCase& k = detail::kLiftedInsphere.entry[m];
         REQUIRE(k.sign != 0);
         REQUIRE(k.pos[3] == 4);
-        const detail::LiftedSphereFilter sphere(p[k.pos[0]], p[k.pos[1]], p[k.pos[2]], p[k.pos[4]], k.sign);
+        // Half the cases with the box bound of the builder (all points in [0, 3 scale]^2).
+        Box2 box;
+        box.add(Point2{0.0, 0.0});
+        box.add(Point2{3 * scale, 3 * scale});
+        const double box_err = c % 2 ? detail::lifted_insphere_box_err(box) : std::numeric_limits<double>::infinity();
+        const detail::LiftedSphereFilter sphere(p[k.pos[0]], p[k.pos[1]], p[k.pos[2]], p[k.pos[4]], k.sign, box_err);
         for (int j = 0; j < 16; ++j) {
             const Point2 q = point();
             p[4] = {q.x, q.y, ((m >> 4) & 1u) ? 0.0 : 1.0};
@@ -290,13 +297,15 @@ TEST_CASE("lifted insphere: one LiftedSphereFilter, many fifth points (the build
             const bool a = sphere.sign(p[4], once);
             const bool b = detail::lifted_insphere_filter_reference(pp, k, whole);
             ++calls;
-            CHECK(a == b);
+            if (b) {  // the first version certain: so is the new one, with its sign
+                CHECK(a);
+                CHECK(once == whole);
+            }
             if (!a) {
                 ++undecided;
                 continue;
             }
             ++decided;
-            CHECK(once == whole);
             CHECK(once == insphere(p[0], p[1], p[2], p[3], p[4]));
         }
     }
