@@ -206,9 +206,12 @@ inline double lifted_insphere_box_err(const Box2& box) {
 /// The filter of insphere(p[0], .., p[4]) on lifted points split 3 + 2
 /// (the formula and bound above): stores the sign and returns true when it
 /// is certain, false when the exact stage must decide.
+/// box_err: as LiftedSphereFilter's.
 inline bool lifted_insphere_filter(const Point3* const p[5], const LiftedInsphereCase& k,
-                                   Sign& out) {
-    const LiftedSphereFilter f(*p[k.pos[0]], *p[k.pos[1]], *p[k.pos[2]], *p[k.pos[4]], k.sign);
+                                   Sign& out,
+                                   double box_err = std::numeric_limits<double>::infinity()) {
+    const LiftedSphereFilter f(*p[k.pos[0]], *p[k.pos[1]], *p[k.pos[2]], *p[k.pos[4]], k.sign,
+                               box_err);
     return f.sign(*p[k.pos[3]], out);
 }
 
@@ -218,15 +221,17 @@ inline bool lifted_insphere_filter(const Point3* const p[5], const LiftedInspher
 /// sign on every input, with the filter above for 3 + 2 splits; whatever it
 /// cannot decide (and other splits) goes to insphere_sos itself, so exact
 /// values and the symbolic perturbation of ties are untouched.
+/// box_err: lifted_insphere_box_err of a box holding the five (or infinity).
 inline Sign lifted_insphere_sos(const Point3& a, const Point3& b, const Point3& c,
                                 const Point3& d, const Point3& e, std::uint32_t ia,
                                 std::uint32_t ib, std::uint32_t ic, std::uint32_t id,
                                 std::uint32_t ie, unsigned lower_pattern,
-                                PredicateCounters* counters) {
+                                PredicateCounters* counters,
+                                double box_err = std::numeric_limits<double>::infinity()) {
     const Point3* const p[5] = {&a, &b, &c, &d, &e};
     const LiftedInsphereCase& k = kLiftedInsphere.entry[lower_pattern & 31u];
     Sign s;
-    if (k.sign != 0 && lifted_insphere_filter(p, k, s)) {
+    if (k.sign != 0 && lifted_insphere_filter(p, k, s, box_err)) {
         if (counters) ++counters->insphere_calls;
         return s;
     }

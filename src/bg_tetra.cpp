@@ -244,7 +244,7 @@ private:
                            (lower(d) ? 8u : 0u) | (lower(e) ? 16u : 0u)));
         return detail::lifted_insphere_sos(p_[a], p_[b], p_[c], p_[d], p_[e], rank_[a], rank_[b],
                                            rank_[c], rank_[d], rank_[e], pattern,
-                                           &out_.counters) == Sign::Positive;
+                                           &out_.counters, sphere_err_) == Sign::Positive;
     }
 
     /// The filter of inside(a, b, c, d, v) for every v in the two-point
