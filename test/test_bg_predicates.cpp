@@ -314,4 +314,55 @@ TEST_CASE("lifted insphere: one LiftedSphereFilter, many fifth points (the build
     CHECK(undecided > 0);  // the grids' exact ties
 }
 
+TEST_CASE("lifted insphere: one LiftedPencilFilter, many fifth points in the plane of three") {
+    // Four points fixed, the fifth varying in the majority plane (the
+    // builder's face and a best candidate on the other plane): whenever the
+    // filter is certain its sign is the exact insphere's, in every pattern,
+    // with and without the box bound; grids leave exact ties to the exact stage.
+    testrng::SplitMix64 rng(919);
+    int decided = 0, undecided = 0, wrong = 0;
+    for (int c = 0; c < kCasesPerFamily / 16; ++c) {
+        const bool grid = rng.below(2) == 0;
+        const double scale = std::ldexp(1.0, rng.integer(-40, 40));
+        auto point = [&]() -> Point2 {
+            if (grid) return {scale * rng.integer(0, 3), scale * rng.integer(0, 3)};
+            return {scale * rng.uniform(), scale * rng.uniform()};
+        };
+        unsigned m;
+        for (;;) {  // a 3 + 2 pattern with point 4 in the plane of three
+            m = static_cast<unsigned>(rng.below(32));
+            int lower = 0;
+            for (int i = 0; i < 5; ++i) lower += (m >> i) & 1u;
+            const bool four_lower = (m >> 4) & 1u;
+            if ((lower == 3 && four_lower) || (lower == 2 && !four_lower)) break;
+        }
+        Point3 p[5];
+        for (int i = 0; i < 4; ++i) {
+            const Point2 q = point();
+            p[i] = {q.x, q.y, ((m >> i) & 1u) ? 0.0 : 1.0};
+        }
+        Box2 box;
+        box.add(Point2{0.0, 0.0});
+        box.add(Point2{3 * scale, 3 * scale});
+        const double box_err = c % 2 ? detail::lifted_insphere_box_err(box) : std::numeric_limits<double>::infinity();
+        const Point3* const shared[4] = {&p[0], &p[1], &p[2], &p[3]};
+        const detail::LiftedPencilFilter pencil(shared, m, box_err);
+        for (int j = 0; j < 16; ++j) {
+            const Point2 q = point();
+            p[4] = {q.x, q.y, ((m >> 4) & 1u) ? 0.0 : 1.0};
+            Sign s = Sign::Zero;
+            if (!pencil.sign(p[4], s)) {
+                ++undecided;
+                continue;
+            }
+            ++decided;
+            if (s != insphere(p[0], p[1], p[2], p[3], p[4])) ++wrong;
+        }
+    }
+    MESSAGE("pencil: " << decided << " decided, " << undecided << " left to the exact stage");
+    CHECK(wrong == 0);
+    CHECK(decided > 0);
+    CHECK(undecided > 0);
+}
+
 }  // TEST_SUITE
