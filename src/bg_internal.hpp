@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <array>
-#include <cassert>
 #include <cmath>
 #include <limits>
 
@@ -183,84 +182,6 @@ public:
 private:
     double ox_ = 0, oy_ = 0, ax_ = 0, ay_ = 0, bx_ = 0, by_ = 0;
     double ab_ = 0, ac_ = 0, bc_ = 0, la_ = 0, lb_ = 0, lc_ = 0, lab_ = 0, lalb2_ = 0;
-    double box_err_ = std::numeric_limits<double>::infinity();
-    int sign_ = 0;
-};
-
-/// The same filter for calls that share four points and vary one in the
-/// majority plane (bg_tetra.cpp: a face and a best candidate on the face's
-/// single vertex's plane, the candidates on that plane): roles r1 = the
-/// other shared majority point, r2 = the varying one, s1, s2 = the minority
-/// points, origin r3 = a shared majority point, so that the terms without
-/// r2 are computed once. The formula and its error bound hold for any
-/// assignment of the roles (three points of one plane, two of the other);
-/// the sign of the permutation to these roles is computed here.
-class LiftedPencilFilter {
-public:
-    LiftedPencilFilter() = default;
-    /// p[0..3]: the shared arguments 0..3 of insphere(p0, .., p4);
-    /// pattern: bit i set iff argument i is lower (bit 4 for the varying
-    /// argument 4, which must be in the plane of three).
-    LiftedPencilFilter(const Point3* const p[4], unsigned pattern, double box_err)
-        : box_err_(box_err) {
-        const bool four_lower = (pattern >> 4) & 1u;
-        int major[2], minor[2], nmaj = 0, nmin = 0;
-        for (int i = 0; i < 4; ++i) {
-            if ((((pattern >> i) & 1u) != 0) == four_lower)
-                major[nmaj++] = i;
-            else
-                minor[nmin++] = i;
-        }
-        assert(nmaj == 2 && nmin == 2);
-        // Roles (r1, r2, s1, s2, r3) = arguments (major[1], 4, minor[0], minor[1], major[0]).
-        const int order[5] = {major[1], 4, minor[0], minor[1], major[0]};
-        int inversions = 0;
-        for (int i = 0; i < 5; ++i)
-            for (int j = i + 1; j < 5; ++j) inversions += order[i] > order[j] ? 1 : 0;
-        sign_ = (inversions % 2 == 0 ? 1 : -1) * (four_lower ? 1 : -1);
-        const Point3& o = *p[major[0]];
-        ox_ = o.x;
-        oy_ = o.y;
-        ax_ = p[major[1]]->x - ox_;
-        ay_ = p[major[1]]->y - oy_;
-        cx_ = p[minor[0]]->x - ox_;
-        cy_ = p[minor[0]]->y - oy_;
-        dx_ = p[minor[1]]->x - ox_;
-        dy_ = p[minor[1]]->y - oy_;
-        const double axcy = ax_ * cy_, cxay = cx_ * ay_;
-        const double axdy = ax_ * dy_, dxay = dx_ * ay_;
-        const double ac = axcy - cxay, ad = axdy - dxay;
-        la_ = ax_ * ax_ + ay_ * ay_;
-        const double lc = cx_ * cx_ + cy_ * cy_, ld = dx_ * dx_ + dy_ * dy_;
-        ldlc_ = ld - lc;
-        acad_ = ac - ad;
-        lcld_ = lc + ld;
-    }
-    /// The sign of insphere(p0, .., p3, e) when certain (true), else false.
-    bool sign(const Point3& e, Sign& out) const {
-        const double bx = e.x - ox_, by = e.y - oy_;
-        const double axby = ax_ * by, bxay = bx * ay_;
-        const double bxcy = bx * cy_, cxby = cx_ * by;
-        const double bxdy = bx * dy_, dxby = dx_ * by;
-        const double ab = axby - bxay, bc = bxcy - cxby, bd = bxdy - dxby;
-        const double lb = bx * bx + by * by;
-        const double det = (ldlc_ * ab + lb * acad_) + la_ * (bd - bc);
-        Sign s;
-        if (det > box_err_ || -det > box_err_) {
-            s = det > 0 ? Sign::Positive : Sign::Negative;
-        } else {
-            const double lab = la_ + lb;
-            const double permanent = lab * lcld_ + 2.0 * (la_ * lb);
-            const double mass = 1.0 + 3.0 * (lab + lcld_);
-            if (!filter_sign(det, permanent, kLiftedInsphereBound, mass, s)) return false;
-        }
-        out = sign_ > 0 ? s : negate(s);
-        return true;
-    }
-
-private:
-    double ox_ = 0, oy_ = 0, ax_ = 0, ay_ = 0, cx_ = 0, cy_ = 0, dx_ = 0, dy_ = 0;
-    double la_ = 0, ldlc_ = 0, acad_ = 0, lcld_ = 0;
     double box_err_ = std::numeric_limits<double>::infinity();
     int sign_ = 0;
 };

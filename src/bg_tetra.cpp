@@ -271,27 +271,6 @@ private:
                             rank_[d], rank_[v], &out_.counters) == Sign::Positive;
     }
 
-    /// inside(a, b, c, d, v) for every v in the three-point plane of the
-    /// five (pattern as inside()'s, v's bit included): LiftedPencilFilter.
-    detail::LiftedPencilFilter pencil_of(std::uint32_t a, std::uint32_t b, std::uint32_t c,
-                                         std::uint32_t d, unsigned pattern) const {
-        assert((pattern & 15u) == ((lower(a) ? 1u : 0u) | (lower(b) ? 2u : 0u) |
-                                   (lower(c) ? 4u : 0u) | (lower(d) ? 8u : 0u)));
-        const Point3* const q[4] = {&p_[a], &p_[b], &p_[c], &p_[d]};
-        return detail::LiftedPencilFilter(q, pattern, sphere_err_);
-    }
-    /// inside(a, b, c, d, v) with pencil = pencil_of(a, b, c, d, ..).
-    bool inside_pencil(const detail::LiftedPencilFilter& pencil, std::uint32_t a, std::uint32_t b,
-                       std::uint32_t c, std::uint32_t d, std::uint32_t v) {
-        Sign s;
-        if (pencil.sign(p_[v], s)) {
-            ++out_.counters.insphere_calls;
-            return s == Sign::Positive;
-        }
-        return insphere_sos(p_[a], p_[b], p_[c], p_[d], p_[v], rank_[a], rank_[b], rank_[c],
-                            rank_[d], rank_[v], &out_.counters) == Sign::Positive;
-    }
-
     /// Appends a tetrahedron (and its empty T12 chain link).
     std::uint32_t add(const SlabTet& t) {
         const auto j = static_cast<std::uint32_t>(out_.tets.size());
@@ -447,29 +426,18 @@ private:
         // terms once. The best never goes back to the apex plane.
         detail::LiftedSphereFilter apex_sphere;
         if (best_same) apex_sphere = sphere_of(g0, g1, g2, best, face_bits | (two_lower ? 8u : 0u) | v_bit);
-        // Once the best is on v's plane, likewise the sphere through the face
-        // and that best, v in the three-point plane (made when first needed).
-        detail::LiftedPencilFilter best_pencil;
-        bool pencil_ready = false;
         for (std::uint32_t k = other_adj.start[sl]; k < other_adj.start[sl + 1]; ++k) {
             const std::uint32_t v = other_off + other_adj.neighbor[k];
             if (v == x) continue;
             const Sign side = cross_sign(pt, ph, ps, xy(v), cross_err_, &out_.counters);
             if (side != far_sign) continue;
-            bool wins = best == kNone;
-            if (!wins && best_same) wins = inside_sphere(apex_sphere, g0, g1, g2, best, v);
-            if (!wins && !best_same) {
-                if (!pencil_ready) {
-                    best_pencil = pencil_of(g0, g1, g2, best, face_bits | (two_lower ? 0u : 8u) | v_bit);
-                    pencil_ready = true;
-                }
-                wins = inside_pencil(best_pencil, g0, g1, g2, best, v);
-            }
-            if (wins) {
+            const unsigned bits = face_bits | (best_same == two_lower ? 8u : 0u) | v_bit;
+            if (best == kNone ||
+                (best_same ? inside_sphere(apex_sphere, g0, g1, g2, best, v)
+                           : inside(g0, g1, g2, best, v, bits))) {
                 best = v;
                 best_ref = other_adj.edge[k];
                 best_same = false;
-                pencil_ready = false;
             }
         }
         if (best == kNone) return;  // a convex-hull face
