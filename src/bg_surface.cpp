@@ -68,14 +68,35 @@ struct EdgeRows {
         // small contour facing a large one has a degree near the large
         // one's size, so each row is sorted (O(d log d)), never
         // insertion-sorted (O(d^2)).
-        for (std::uint32_t v = 0; v < n; ++v)
-            std::sort(head.begin() + start[v], head.begin() + start[v + 1]);
+        // Most rows are a few entries: insertion sort up to kShortRow.
+        for (std::uint32_t v = 0; v < n; ++v) {
+            const std::uint32_t lo = start[v], hi = start[v + 1];
+            if (hi - lo > kShortRow) {
+                std::sort(head.begin() + lo, head.begin() + hi);
+                continue;
+            }
+            for (std::uint32_t i = lo + 1; i < hi; ++i) {
+                const std::uint32_t x = head[i];
+                std::uint32_t j = i;
+                for (; j > lo && head[j - 1] > x; --j) head[j] = head[j - 1];
+                head[j] = x;
+            }
+        }
     }
-    /// How often a -> b occurs (binary search in a's sorted row).
+    /// How often a -> b occurs (a scan of a short row, else a binary search).
     int count(std::uint32_t a, std::uint32_t b) const {
-        const auto r = std::equal_range(head.begin() + start[a], head.begin() + start[a + 1], b);
+        const std::uint32_t lo = start[a], hi = start[a + 1];
+        if (hi - lo <= kShortRow) {
+            int k = 0;
+            for (std::uint32_t i = lo; i < hi; ++i) k += head[i] == b ? 1 : 0;
+            return k;
+        }
+        const auto r = std::equal_range(head.begin() + lo, head.begin() + hi, b);
         return static_cast<int>(r.second - r.first);
     }
+    /// Rows up to this long are insertion-sorted and scanned (a vertex has
+    /// about six surface edges; O(d^2) stays below std::sort's overhead there).
+    static constexpr std::uint32_t kShortRow = 16;
 };
 
 }  // namespace
