@@ -291,12 +291,9 @@ Error run_slab(const PreparedSlice* lo, const PreparedSlice* hi, int lower_index
     if (!lo) lr.forest = &empty_forest;
     if (!hi) ur.forest = &empty_forest;
     std::vector<OverlapTrace>* asked = trace ? &trace->overlaps : nullptr;
-    auto overlap = [lo, hi, asked, &scratch](std::uint32_t a, std::uint32_t b) {
+    auto overlap = [lo, hi, asked](std::uint32_t a, std::uint32_t b) {
         const double v = overlap_area(lo->polygons[a], hi->polygons[b]);
         if (asked) asked->push_back({a, b, v, {}});  // trace only
-        // Hole-free contours: the very area count_bridges' regions_overlap asks for.
-        if (lo->polygons[a].holes.empty() && hi->polygons[b].holes.empty())
-            scratch.overlap.emplace((static_cast<std::uint64_t>(a) << 32) | b, v > 0.0);
         return v;
     };
     MappingOptions mo;
