@@ -198,14 +198,35 @@ Result<Reconstruction> reconstruct(Stack stack, const ReconstructOptions& option
         }
         // Plane p (slice p) joins slab p (below) and slab p + 1 (above): once
         // both are done, their contacts in the plane are settled, in plane
-        // order (a plane may rebuild both its slabs), on this thread; then
-        // slab p is final. Same result for any chunking, hence thread count.
-        for (; !slab_failed && next_plane < n && next_plane + 1 < sb; ++next_plane) {
-            const std::size_t p = next_plane;
-            detail::settle_plane(p > 0 ? &slices[p - 1] : nullptr, &slices[p],
-                                 p + 1 < n ? &slices[p + 1] : nullptr, options, report.slabs[p],
-                                 slab_calls[p], report.slabs[p + 1], slab_calls[p + 1]);
-            detail::flatten(slab_calls[p], slab_tris[p]);
+        // order (a plane may rebuild both its slabs); then slab p is final.
+        // The ready planes are first tested on the threads (the test reads
+        // only its two slabs); a plane whose slab below was just rebuilt by
+        // the plane under it is tested again when its turn comes. Same
+        // result as testing each plane in turn, hence for any chunking and
+        // thread count.
+        if (!slab_failed && next_plane < n && next_plane + 1 < sb) {
+            const std::size_t p0 = next_plane, p1 = std::min(n, sb - 1);
+            auto slice_at = [&](std::size_t i) { return i < n ? &slices[i] : nullptr; };
+            auto lower = [&](std::size_t p) { return p > 0 ? &slices[p - 1] : nullptr; };
+            std::vector<detail::PlaneContacts> found(p1 - p0);
+            detail::parallel_for(p1 - p0, threads, [&](std::size_t t) {
+                const std::size_t p = p0 + t;
+                found[t] = detail::find_plane_contacts(lower(p), &slices[p], slice_at(p + 1),
+                                                       options, slab_calls[p], slab_calls[p + 1]);
+            });
+            bool stale = false;  // slab next_plane changed since its plane was tested
+            for (; next_plane < p1; ++next_plane) {
+                const std::size_t p = next_plane;
+                if (stale)
+                    found[p - p0] = detail::find_plane_contacts(
+                        lower(p), &slices[p], slice_at(p + 1), options, slab_calls[p],
+                        slab_calls[p + 1]);
+                stale = detail::settle_plane(lower(p), &slices[p], slice_at(p + 1), options,
+                                             std::move(found[p - p0]), report.slabs[p],
+                                             slab_calls[p], report.slabs[p + 1],
+                                             slab_calls[p + 1]);
+                detail::flatten(slab_calls[p], slab_tris[p]);
+            }
         }
         if (next_plane == n && sb == n + 1) detail::flatten(slab_calls[n], slab_tris[n]);
         // Slabs up to sb - 1 are done and planes below next_plane settled:
@@ -270,29 +291,39 @@ Result<Reconstruction> reconstruct(Stack stack, const ReconstructOptions& option
     // check runs first and the repair (on a copy, then the check again) only
     // when needed. The self-intersection test does not depend on the repair
     // (it moves no point and keeps the triangles' order; shared corners are
-    // equal coordinates), so it runs on the unrepaired mesh. The two run one
-    // after the other, each on all threads: beside each other their arrays
-    // added up (the 2-thread peak was 587 MB at syn1 against 392 at one
-    // thread), and the lean topology pass (brep_topology.cpp) is short. The
-    // test goes first, so the topology's arrays reuse the heap it freed
-    // instead of leaving it fragmented under the test's peak. Each writes
-    // only its own result: the same report for any thread count.
+    // equal coordinates), so it runs on the unrepaired mesh. With threads
+    // the topology check (one thread) runs beside the test (all threads;
+    // its pair blocks go to whichever thread is free, so it takes both
+    // cores once the topology is done): syn1 at 2 threads, check 1.2 s
+    // beside against 1.6 s one after the other, and with the test's bands
+    // (brep_intersect.cpp) and the lean topology pass (brep_topology.cpp)
+    // the two peaks together stay under 180 MB. Alone, the test goes first,
+    // so the topology's arrays reuse the heap it freed. Each writes only
+    // its own result: the same report for any thread count.
     t0 = Clock::now();
     TriangleMesh repaired;
     bool was_repaired = false;
-    auto check_and_repair = [&]() {
-        report.mesh = detail::check_topology(mesh, threads);
+    auto check_and_repair = [&](unsigned topology_threads) {
+        report.mesh = detail::check_topology(mesh, topology_threads);
         if (!options.repair_pinches ||
             (report.mesh.nonmanifold_edges == 0 && report.mesh.pinched_vertices == 0))
             return;
         repaired = mesh;
         report.pinch_repairs = repair_pinches(repaired);
-        report.mesh = detail::check_topology(repaired, threads);
+        report.mesh = detail::check_topology(repaired, topology_threads);
         was_repaired = true;
     };
     SelfIntersectionReport si;
-    if (options.self_intersections) si = detail::find_self_intersections(mesh, threads);
-    check_and_repair();
+    const bool beside = options.self_intersections && threads > 1;
+    if (beside) {
+        detail::parallel_for(2, 2, [&](std::size_t task) {
+            if (task == 0) check_and_repair(1);
+            else si = detail::find_self_intersections(mesh, threads);
+        });
+    } else {
+        if (options.self_intersections) si = detail::find_self_intersections(mesh, threads);
+        check_and_repair(threads);
+    }
     if (options.self_intersections) report.mesh.self_intersections = std::move(si);
     if (was_repaired) mesh = std::move(repaired);
     report.seconds_check = since(t0);

@@ -341,51 +341,68 @@ bool side_classes(std::vector<std::uint32_t>& parent, std::uint32_t base, std::u
 
 }  // namespace
 
-void settle_plane(const PreparedSlice* lo, const PreparedSlice* mid, const PreparedSlice* hi,
-                  const ReconstructOptions& options, SlabReport& below_report, SlabBuild& below,
-                  SlabReport& above_report, SlabBuild& above) {
-    if (options.method != Method::ContourMapBG || !mid) return;
+PlaneContacts find_plane_contacts(const PreparedSlice* lo, const PreparedSlice* mid,
+                                  const PreparedSlice* hi, const ReconstructOptions& options,
+                                  const SlabBuild& below, const SlabBuild& above) {
+    PlaneContacts out;
+    if (options.method != Method::ContourMapBG || !mid) return out;
     const PlaneSlices ps{{lo, mid, hi}};
     std::vector<std::uint32_t> call_of, global;
     std::vector<Box2> in_plane;
-    for (bool first = true;; first = false) {
+    const std::uint32_t nb = static_cast<std::uint32_t>(below.calls.size());
+    const std::uint32_t total = nb + static_cast<std::uint32_t>(above.calls.size());
+    const TriangleMesh mesh = plane_mesh(ps, below, above, call_of, global, in_plane);
+    std::vector<std::uint8_t> side(total, 0);
+    for (std::uint32_t c = nb; c < total; ++c) side[c] = 1;
+    CrossingFilter filter;
+    filter.side = &side;
+    filter.skip_flat_pairs = true;
+    filter.xy = &in_plane;
+    filter.in_plane = true;
+    filter.plane_z = mid->slice->z;
+    const CallCrossings cr = find_call_crossings(mesh, call_of, total, filter);
+    out.joins = cr.calls;
+    out.crossing_pairs = cr.crossing_pairs;
+    // Shared edges the pinch repair splits are left to it (no output
+    // changes there); the others are contacts like crossings.
+    const std::vector<SharedEdge> stuck =
+        unrepairable(ps, below, above, shared_edges(mesh, call_of, global, nb));
+    out.stuck_edges = stuck.size();
+    for (const SharedEdge& e : stuck)
+        for (std::uint32_t c : e.calls) out.joins.emplace_back(e.calls[0], c);
+    return out;
+}
+
+bool settle_plane(const PreparedSlice* lo, const PreparedSlice* mid, const PreparedSlice* hi,
+                  const ReconstructOptions& options, PlaneContacts found,
+                  SlabReport& below_report, SlabBuild& below, SlabReport& above_report,
+                  SlabBuild& above) {
+    below_report.contact_pairs = found.crossing_pairs;
+    below_report.contact_edges = found.stuck_edges;
+    const PlaneSlices ps{{lo, mid, hi}};
+    bool above_rebuilt = false;
+    while (!found.joins.empty()) {
         const std::uint32_t nb = static_cast<std::uint32_t>(below.calls.size());
         const std::uint32_t total = nb + static_cast<std::uint32_t>(above.calls.size());
-        const TriangleMesh mesh = plane_mesh(ps, below, above, call_of, global, in_plane);
-        std::vector<std::uint8_t> side(total, 0);
-        for (std::uint32_t c = nb; c < total; ++c) side[c] = 1;
-        CrossingFilter filter;
-        filter.side = &side;
-        filter.skip_flat_pairs = true;
-        filter.xy = &in_plane;
-        filter.in_plane = true;
-        filter.plane_z = mid->slice->z;
-        const CallCrossings cr = find_call_crossings(mesh, call_of, total, filter);
         std::vector<std::uint32_t> parent(total);
         for (std::uint32_t c = 0; c < total; ++c) parent[c] = c;
-        for (const auto& [a, b] : cr.calls) (void)join(parent, a, b);
-        // Shared edges the pinch repair splits are left to it (no output
-        // changes there); the others are contacts like crossings.
-        const std::vector<SharedEdge> stuck =
-            unrepairable(ps, below, above, shared_edges(mesh, call_of, global, nb));
-        for (const SharedEdge& e : stuck)
-            for (std::uint32_t c : e.calls) (void)join(parent, e.calls[0], c);
-        if (first) {
-            below_report.contact_pairs = cr.crossing_pairs;
-            below_report.contact_edges = stuck.size();
-        }
-        if (cr.calls.empty() && stuck.empty()) return;
+        for (const auto& [a, b] : found.joins) (void)join(parent, a, b);
         grow_classes(ps, below, above, parent);
         std::vector<std::uint32_t> local;
         bool changed = false;
         if (side_classes(parent, 0, nb, local))
             changed |= rebuild_slab(lo, mid, options, local, below_report, below);
-        if (side_classes(parent, nb, total - nb, local))
-            changed |= rebuild_slab(mid, hi, options, local, above_report, above);
+        if (side_classes(parent, nb, total - nb, local)) {
+            const bool rebuilt = rebuild_slab(mid, hi, options, local, above_report, above);
+            changed |= rebuilt;
+            above_rebuilt |= rebuilt;
+        }
         // Nothing left to unite: both slabs hold the touched contours in one
         // call each; what still crosses is left to the final check.
-        if (!changed) return;
+        if (!changed) break;
+        found = find_plane_contacts(lo, mid, hi, options, below, above);
     }
+    return above_rebuilt;
 }
 
 }  // namespace cmbg::detail

@@ -21,6 +21,7 @@
 
 #include <array>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "reconstruct_internal.hpp"
@@ -63,21 +64,40 @@ struct SlabBuild {
 [[nodiscard]] bool close_classes(const PreparedSlice* lo, const PreparedSlice* hi,
                                  const SlabBuild& build, std::vector<std::uint32_t>& parent);
 
-/// Settles the contacts at plane `mid` between slab `below` (slices lo,
-/// mid) and slab `above` (slices mid, hi); lo or hi may be null (virtual
-/// end slabs). Counts the crossing triangle pairs and unsplittable shared
-/// edges found as built in below_report.contact_pairs / contact_edges.
-/// Mapping method only (direct BG sees whole slices on both sides).
-/// O((n + k) log n) per round for the n triangles of the two slabs with an
+/// What one test of a plane found: the calls to unite (combined index:
+/// below's calls, then above's at nb + c).
+struct PlaneContacts {
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> joins;  ///< crossing or stuck call pairs
+    std::uint64_t crossing_pairs = 0;  ///< crossing triangle pairs of the two slabs
+    std::uint64_t stuck_edges = 0;     ///< in-plane edges the pinch repair cannot split
+};
+
+/// Tests plane `mid` between slab `below` (slices lo, mid) and slab
+/// `above` (slices mid, hi) once, changing nothing: safe to run for many
+/// planes at once on threads (each reads only its two slabs and three
+/// slices). O((n + k) log n) for the n triangles of the two slabs with an
 /// edge in the plane and k box-overlapping pairs (plus one pass over both
 /// slabs' triangles when some in-plane edge has more than two faces, and
-/// the repair on each such edge's star); a round that finds a contact
-/// unites at least two calls, so there are at most C + 1 rounds for C
-/// calls of the two slabs (1 or 2 on the femur), each rebuilding the two
-/// slabs (as the in-slab fallback does).
-void settle_plane(const PreparedSlice* lo, const PreparedSlice* mid, const PreparedSlice* hi,
-                  const ReconstructOptions& options, SlabReport& below_report, SlabBuild& below,
-                  SlabReport& above_report, SlabBuild& above);
+/// the repair on each such edge's star). Empty for direct BG or mid null.
+[[nodiscard]] PlaneContacts find_plane_contacts(const PreparedSlice* lo, const PreparedSlice* mid,
+                                                const PreparedSlice* hi,
+                                                const ReconstructOptions& options,
+                                                const SlabBuild& below, const SlabBuild& above);
+
+/// Settles the contacts at plane `mid` (slabs below and above as in
+/// find_plane_contacts); lo or hi may be null (virtual end slabs). `found`
+/// is find_plane_contacts' answer on the two slabs as they are now. Counts
+/// the crossing triangle pairs and unsplittable shared edges found as
+/// built in below_report.contact_pairs / contact_edges. Mapping method
+/// only (direct BG sees whole slices on both sides). A round that finds a
+/// contact unites at least two calls, so there are at most C + 1 rounds
+/// for C calls of the two slabs (1 or 2 on the femur), each rebuilding the
+/// two slabs (as the in-slab fallback does) and testing again. Returns
+/// whether slab `above` was rebuilt (the next plane's test is then stale).
+[[nodiscard]] bool settle_plane(const PreparedSlice* lo, const PreparedSlice* mid,
+                                const PreparedSlice* hi, const ReconstructOptions& options,
+                                PlaneContacts found, SlabReport& below_report, SlabBuild& below,
+                                SlabReport& above_report, SlabBuild& above);
 
 /// The slab's triangles in call order (run_slab's output order); empties build.
 void flatten(SlabBuild& build, std::vector<std::array<std::uint32_t, 3>>& out);
