@@ -339,6 +339,31 @@ bool side_classes(std::vector<std::uint32_t>& parent, std::uint32_t base, std::u
     return any;
 }
 
+/// Whether both slabs split slice mid's contours into the same subsets
+/// (the non-empty upper sets of below's calls equal the non-empty lower
+/// sets of above's). Then every in-plane triangle and edge of both slabs
+/// is one of the same few subset triangulations (triangulate_subset with
+/// the symbolic perturbation by slice ids: one triangulation per subset),
+/// each call's part lying in its own subset's region, and regions of
+/// different subsets meet only on their boundary: the two sides can share
+/// faces but not cross, and the crossing test is skipped (the shared-edge
+/// test still runs). The final self-intersection check is the guard.
+bool same_split(const SlabBuild& below, const SlabBuild& above) {
+    std::vector<const std::vector<std::uint32_t>*> a, b;
+    for (const SlabCall& c : below.calls)
+        if (!c.upper.empty()) a.push_back(&c.upper);
+    for (const SlabCall& c : above.calls)
+        if (!c.lower.empty()) b.push_back(&c.lower);
+    if (a.size() != b.size()) return false;
+    const auto by_first = [](const std::vector<std::uint32_t>* x,
+                             const std::vector<std::uint32_t>* y) { return x->front() < y->front(); };
+    std::sort(a.begin(), a.end(), by_first);  // the subsets are disjoint: first contours differ
+    std::sort(b.begin(), b.end(), by_first);
+    for (std::size_t i = 0; i < a.size(); ++i)
+        if (*a[i] != *b[i]) return false;
+    return true;
+}
+
 }  // namespace
 
 PlaneContacts find_plane_contacts(const PreparedSlice* lo, const PreparedSlice* mid,
@@ -360,9 +385,11 @@ PlaneContacts find_plane_contacts(const PreparedSlice* lo, const PreparedSlice* 
     filter.xy = &in_plane;
     filter.in_plane = true;
     filter.plane_z = mid->slice->z;
-    const CallCrossings cr = find_call_crossings(mesh, call_of, total, filter);
-    out.joins = cr.calls;
-    out.crossing_pairs = cr.crossing_pairs;
+    if (!same_split(below, above)) {
+        const CallCrossings cr = find_call_crossings(mesh, call_of, total, filter);
+        out.joins = cr.calls;
+        out.crossing_pairs = cr.crossing_pairs;
+    }
     // Shared edges the pinch repair splits are left to it (no output
     // changes there); the others are contacts like crossings.
     const std::vector<SharedEdge> stuck =
