@@ -54,21 +54,6 @@ namespace {
 
 using Tri = std::array<std::uint32_t, 3>;
 
-/// Union-find root (path halving).
-std::uint32_t root_of(std::vector<std::uint32_t>& parent, std::uint32_t c) {
-    while (parent[c] != c) c = parent[c] = parent[parent[c]];
-    return c;
-}
-
-/// Unites the classes of a and b (the smaller root wins); whether they were apart.
-bool join(std::vector<std::uint32_t>& parent, std::uint32_t a, std::uint32_t b) {
-    a = root_of(parent, a);
-    b = root_of(parent, b);
-    if (a == b) return false;
-    parent[std::max(a, b)] = std::min(a, b);
-    return true;
-}
-
 /// The slices of the two slabs and where their global vertex ids start.
 struct PlaneSlices {
     const PreparedSlice* s[3];  ///< lo, mid, hi (lo or hi may be null)
@@ -290,10 +275,10 @@ void grow_classes(const PlaneSlices& ps, const SlabBuild& below, const SlabBuild
     const std::uint32_t total = static_cast<std::uint32_t>(parent.size());
     std::vector<std::uint8_t> active(total, 0);  // per root: holds a crossing
     for (std::uint32_t c = 0; c < total; ++c)
-        if (root_of(parent, c) != c) active[c] = active[root_of(parent, c)] = 1;
+        if (call_root(parent, c) != c) active[c] = active[call_root(parent, c)] = 1;
     auto unite_active = [&](std::uint32_t a, std::uint32_t b) {
-        if (!join(parent, a, b)) return false;
-        active[root_of(parent, a)] = 1;
+        if (!unite_calls(parent, a, b)) return false;
+        active[call_root(parent, a)] = 1;
         return true;
     };
     for (bool changed = true; changed;) {
@@ -301,7 +286,7 @@ void grow_classes(const PlaneSlices& ps, const SlabBuild& below, const SlabBuild
         for (std::size_t x = 0; x < contours; ++x) {
             // Mapping invariant: every contour is in exactly one call of each slab.
             assert(own_below[x] != kNone && own_above[x] != kNone);
-            const std::uint32_t a = root_of(parent, own_below[x]), b = root_of(parent, own_above[x]);
+            const std::uint32_t a = call_root(parent, own_below[x]), b = call_root(parent, own_above[x]);
             if (a != b && (active[a] || active[b])) changed |= unite_active(a, b);
         }
         for (int side = 0; side < 2; ++side) {
@@ -310,7 +295,7 @@ void grow_classes(const PlaneSlices& ps, const SlabBuild& below, const SlabBuild
             const std::uint32_t n = static_cast<std::uint32_t>(build.calls.size());
             std::vector<std::uint32_t> local(n), first(total, kNone);
             for (std::uint32_t c = 0; c < n; ++c) {
-                std::uint32_t& f = first[root_of(parent, base + c)];
+                std::uint32_t& f = first[call_root(parent, base + c)];
                 if (f == kNone) f = c;
                 local[c] = f;  // a class's calls point to its first call of this side
             }
@@ -318,7 +303,7 @@ void grow_classes(const PlaneSlices& ps, const SlabBuild& below, const SlabBuild
                                local))
                 continue;
             for (std::uint32_t c = 0; c < n; ++c)
-                changed |= unite_active(base + c, base + root_of(local, c));
+                changed |= unite_active(base + c, base + call_root(local, c));
         }
     }
 }
@@ -331,7 +316,7 @@ bool side_classes(std::vector<std::uint32_t>& parent, std::uint32_t base, std::u
     std::vector<std::uint32_t> first(parent.size(), kNone);
     bool any = false;
     for (std::uint32_t c = 0; c < n; ++c) {
-        std::uint32_t& f = first[root_of(parent, base + c)];
+        std::uint32_t& f = first[call_root(parent, base + c)];
         if (f == kNone) f = c;
         else any = true;
         local[c] = f;
@@ -413,7 +398,7 @@ bool settle_plane(const PreparedSlice* lo, const PreparedSlice* mid, const Prepa
         const std::uint32_t total = nb + static_cast<std::uint32_t>(above.calls.size());
         std::vector<std::uint32_t> parent(total);
         for (std::uint32_t c = 0; c < total; ++c) parent[c] = c;
-        for (const auto& [a, b] : found.joins) (void)join(parent, a, b);
+        for (const auto& [a, b] : found.joins) (void)unite_calls(parent, a, b);
         grow_classes(ps, below, above, parent);
         std::vector<std::uint32_t> local;
         bool changed = false;

@@ -28,6 +28,23 @@
 
 namespace cmbg::detail {
 
+/// Union-find over calls, shared by the in-slab fallback and the plane
+/// settling: the root of call c (path halving).
+inline std::uint32_t call_root(std::vector<std::uint32_t>& parent, std::uint32_t c) {
+    while (parent[c] != c) c = parent[c] = parent[parent[c]];
+    return c;
+}
+
+/// Unites the classes of calls a and b (the smaller root wins:
+/// deterministic); whether they were apart.
+inline bool unite_calls(std::vector<std::uint32_t>& parent, std::uint32_t a, std::uint32_t b) {
+    a = call_root(parent, a);
+    b = call_root(parent, b);
+    if (a == b) return false;
+    parent[a < b ? b : a] = a < b ? a : b;
+    return true;
+}
+
 /// One surfacing call as built: its contours, the mapping calls it stands
 /// for, its triangles (global vertex ids).
 struct SlabCall {

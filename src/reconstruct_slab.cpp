@@ -210,22 +210,6 @@ TriangleMesh slab_mesh(const PreparedSlice* lo, const PreparedSlice* hi,
     return mesh;
 }
 
-/// Union-find root of call c (path halving).
-std::uint32_t find_root(std::vector<std::uint32_t>& parent, std::uint32_t c) {
-    while (parent[c] != c) c = parent[c] = parent[parent[c]];
-    return c;
-}
-
-/// Unites the classes of a and b (the smaller root wins: deterministic);
-/// whether they were apart.
-bool unite(std::vector<std::uint32_t>& parent, std::uint32_t a, std::uint32_t b) {
-    a = find_root(parent, a);
-    b = find_root(parent, b);
-    if (a == b) return false;
-    parent[std::max(a, b)] = std::min(a, b);
-    return true;
-}
-
 /// Closes the classes of built calls upwards until each class is a region
 /// of the forests: every contour of a class whose parent lies outside the
 /// class (a root of the class) has the class's smallest root depth. A root
@@ -240,18 +224,18 @@ bool close_upwards(const PreparedSlice* lo, const PreparedSlice* hi,
     const Forest* forest[2] = {&lo->forest, &hi->forest};
     bool joined = false;
     for (std::uint32_t c = 0; c < built.size(); ++c) {
-        const std::uint32_t root = find_root(parent, c);
+        const std::uint32_t root = call_root(parent, c);
         if (root != c) continue;  // each class once, from its smallest call
         std::uint32_t d0 = kNone;
         std::vector<std::pair<int, std::uint32_t>> roots;  // (side, contour)
         for (std::uint32_t k = c; k < built.size(); ++k) {
-            if (find_root(parent, k) != root) continue;
+            if (call_root(parent, k) != root) continue;
             for (int side = 0; side < 2; ++side)
                 for (std::uint32_t x : side == 0 ? built[k].lower : built[k].upper) {
                     const std::uint32_t p = forest[side]->nodes[x].parent;
                     // Mapping invariant: every contour is in exactly one call.
                     assert(p == kNone || owner[side][p] != kNone);
-                    if (p != kNone && find_root(parent, owner[side][p]) == root) continue;
+                    if (p != kNone && call_root(parent, owner[side][p]) == root) continue;
                     roots.push_back({side, x});
                     d0 = std::min(d0, forest[side]->nodes[x].depth);
                 }
@@ -259,7 +243,7 @@ bool close_upwards(const PreparedSlice* lo, const PreparedSlice* hi,
         for (const auto& [side, x] : roots)
             if (forest[side]->nodes[x].depth > d0) {
                 assert(owner[side][forest[side]->nodes[x].parent] != kNone);
-                joined |= unite(parent, root, owner[side][forest[side]->nodes[x].parent]);
+                joined |= unite_calls(parent, root, owner[side][forest[side]->nodes[x].parent]);
             }
     }
     return joined;
@@ -300,7 +284,7 @@ bool apply_classes(const PreparedSlice* lo, const PreparedSlice* hi, std::vector
     std::vector<BuiltCall> next;
     std::vector<std::uint32_t> slot(built.size(), kNone), joined;
     for (std::uint32_t c = 0; c < built.size(); ++c) {
-        const std::uint32_t r = find_root(parent, c);
+        const std::uint32_t r = call_root(parent, c);
         if (slot[r] == kNone) {
             slot[r] = static_cast<std::uint32_t>(next.size());
             next.push_back(BuiltCall{});
@@ -346,7 +330,7 @@ bool settle_slab(const PreparedSlice* lo, const PreparedSlice* hi, std::vector<B
         if (cr.calls.empty()) break;
         std::vector<std::uint32_t> parent(built.size());
         for (std::uint32_t c = 0; c < built.size(); ++c) parent[c] = c;
-        for (const auto& [a, b] : cr.calls) (void)unite(parent, a, b);
+        for (const auto& [a, b] : cr.calls) (void)unite_calls(parent, a, b);
         (void)close_all(lo, hi, built, parent);
         merged |= apply_classes(lo, hi, built, parent, scratch);
     }
