@@ -49,6 +49,7 @@ std::string to_json(const ReconstructReport& r) {
         j.field("non_solid", s.removed_non_solid).field("no_t12", s.removed_no_t12);
         j.field("pinch", s.removed_pinch).end_object();
         j.field("crossing_pairs", s.crossing_pairs);
+        j.field("contact_pairs", s.contact_pairs).field("contact_edges", s.contact_edges);
         j.key("merges").begin_array();
         for (const CallMerge& m : s.merges) {
             j.begin_object().key("calls").array(m.calls).key("lower").array(m.lower);

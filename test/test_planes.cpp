@@ -16,6 +16,7 @@
 //   * a stack without any contact keeps every call as the mapping made it.
 #include <doctest/doctest.h>
 
+#include <string>
 #include <vector>
 
 #include "cmbg/brep.hpp"
@@ -83,6 +84,13 @@ TEST_CASE("planes: a ridge of one slab across the other slab's cap is settled in
     CHECK(rep.mesh.is_valid_solid());
     CHECK(rep.mesh.self_intersections.intersecting_pairs == 0);
     CHECK(rep.mesh.nonmanifold_edges == 0);
+    // The JSON report carries the plane's contact count with slab 0.
+    const std::string json = to_json(rep);
+    const std::string first = "\"contact_pairs\":" + std::to_string(rep.slabs[0].contact_pairs) +
+                              ",\"contact_edges\":" + std::to_string(rep.slabs[0].contact_edges);
+    const std::size_t at = json.find("\"contact_pairs\":");
+    REQUIRE(at != std::string::npos);
+    CHECK(json.compare(at, first.size(), first) == 0);
 }
 
 TEST_CASE("planes: the settled contact gives the same bytes for 1, 2 and 3 threads") {
