@@ -160,6 +160,10 @@ Result<Reconstruction> reconstruct(Stack stack, const ReconstructOptions& option
     std::vector<double> task_seconds(n + n + 1, 0.0);  // prepare i, then slab k at n + k
     bool slab_failed = false;
     std::uint32_t offset = 0;
+    // Slice i, and the slice below slice (or slab) i; null past either end
+    // (the virtual empty slices of the end slabs).
+    auto slice_at = [&](std::size_t i) { return i < n ? &slices[i] : nullptr; };
+    auto below = [&](std::size_t i) { return i > 0 ? &slices[i - 1] : nullptr; };
     for (std::size_t step = 0; step <= chunks; ++step) {
         const std::size_t pa = std::min(n, step * chunk), pb = std::min(n, pa + chunk);
         const std::size_t sa = step == 0 ? 0 : std::min(n, (step - 1) * chunk);
@@ -169,10 +173,8 @@ Result<Reconstruction> reconstruct(Stack stack, const ReconstructOptions& option
             const auto ts = Clock::now();
             if (t < slab_tasks) {  // slabs first: they free memory soonest
                 const std::size_t k = sa + t;
-                const detail::PreparedSlice* lo = k > 0 ? &slices[k - 1] : nullptr;
-                const detail::PreparedSlice* hi = k < n ? &slices[k] : nullptr;
-                slab_errors[k] = detail::run_slab(lo, hi, static_cast<int>(k) - 1, options,
-                                                  report.slabs[k], slab_calls[k]);
+                slab_errors[k] = detail::run_slab(below(k), slice_at(k), static_cast<int>(k) - 1,
+                                                  options, report.slabs[k], slab_calls[k]);
                 task_seconds[n + k] = since(ts);
                 return;
             }
@@ -206,12 +208,10 @@ Result<Reconstruction> reconstruct(Stack stack, const ReconstructOptions& option
         // thread count.
         if (!slab_failed && next_plane < n && next_plane + 1 < sb) {
             const std::size_t p0 = next_plane, p1 = std::min(n, sb - 1);
-            auto slice_at = [&](std::size_t i) { return i < n ? &slices[i] : nullptr; };
-            auto lower = [&](std::size_t p) { return p > 0 ? &slices[p - 1] : nullptr; };
             std::vector<detail::PlaneContacts> found(p1 - p0);
             detail::parallel_for(p1 - p0, threads, [&](std::size_t t) {
                 const std::size_t p = p0 + t;
-                found[t] = detail::find_plane_contacts(lower(p), &slices[p], slice_at(p + 1),
+                found[t] = detail::find_plane_contacts(below(p), &slices[p], slice_at(p + 1),
                                                        options, slab_calls[p], slab_calls[p + 1]);
             });
             bool stale = false;  // slab next_plane changed since its plane was tested
@@ -219,9 +219,9 @@ Result<Reconstruction> reconstruct(Stack stack, const ReconstructOptions& option
                 const std::size_t p = next_plane;
                 if (stale)
                     found[p - p0] = detail::find_plane_contacts(
-                        lower(p), &slices[p], slice_at(p + 1), options, slab_calls[p],
+                        below(p), &slices[p], slice_at(p + 1), options, slab_calls[p],
                         slab_calls[p + 1]);
-                stale = detail::settle_plane(lower(p), &slices[p], slice_at(p + 1), options,
+                stale = detail::settle_plane(below(p), &slices[p], slice_at(p + 1), options,
                                              std::move(found[p - p0]), report.slabs[p],
                                              slab_calls[p], report.slabs[p + 1],
                                              slab_calls[p + 1]);
