@@ -284,7 +284,32 @@ std::string why(const SlabMapping& m, std::size_t k) {
     return "?";
 }
 
-/// (c) the screening table and the list of calls; the events.
+/// The surfacing fallback's work in the slab: the crossings and plane
+/// contacts it found among the calls as the mapping made them, and the
+/// merged calls it built instead (reconstruct.hpp, CallMerge). Empty when
+/// every call was built as listed above.
+std::string merges_list(const SlabReport& r) {
+    if (r.merges.empty() && r.crossing_pairs == 0 && r.contact_pairs == 0 && r.contact_edges == 0)
+        return "";
+    std::string out = "<p class=\"fallback\">Fallback: " + std::to_string(r.crossing_pairs) +
+                      " crossing triangle pairs between calls of this slab, " +
+                      std::to_string(r.contact_pairs) + " pairs and " + std::to_string(r.contact_edges) +
+                      " unsplittable edges in contact with the slab above, as the calls were "
+                      "first built; ";
+    if (r.merges.empty()) return out + "no call merged.</p>";
+    out += std::to_string(r.merges.size()) + (r.merges.size() == 1 ? " merged call" : " merged calls") +
+           " built instead (each one BG call over the union of its calls' contours):</p>"
+           "<ol class=\"merges\">";
+    for (const CallMerge& m : r.merges) {
+        std::string calls;
+        for (std::uint32_t c : m.calls) calls += (calls.empty() ? "" : ", ") + std::to_string(c);
+        out += "<li data-calls=\"" + calls + "\">calls " + calls + " &rarr; BG(" + labels_of(m.lower, true) +
+               ", " + labels_of(m.upper, false) + ")</li>";
+    }
+    return out + "</ol>";
+}
+
+/// (c) the screening table, the list of calls and the fallback's merges; the events.
 std::string decisions(const SlabView& v) {
     const SlabMapping& m = v.report->mapping;
     std::string out = "<table class=\"screening\"><tr><th>group</th><th>lower</th><th>upper</th>"
@@ -304,7 +329,9 @@ std::string decisions(const SlabView& v) {
         out += std::string("<li>") + (c.cap() ? "cap(" : "BG(") + labels_of(c.lower, true) + ", " +
                labels_of(c.upper, false) + ") &mdash; group " + std::to_string(c.group) +
                ", level " + std::to_string(c.level) + "</li>";
-    out += "</ol><ul class=\"events\">";
+    out += "</ol>";
+    out += merges_list(*v.report);
+    out += "<ul class=\"events\">";
     for (const TopoEvent& e : m.events) {
         const int h = event_handle(e.kind);
         out += std::string("<li class=\"event\" data-kind=\"") + event_kind_name(e.kind) + "\">" +

@@ -18,6 +18,8 @@
 #include "../src/reconstruct_crossings.hpp"
 #include "cmbg/brep.hpp"
 #include "cmbg/reconstruct.hpp"
+#include "cmbg/report.hpp"
+#include "cmbg/trace.hpp"
 #include "test_shapes.hpp"
 
 using namespace cmbg;
@@ -189,6 +191,37 @@ TEST_CASE("fallback: nested shells at 16 slices become three valid shells (regre
     std::size_t merges = 0;
     for (const SlabReport& s : r.value.report.slabs) merges += s.merges.size();
     CHECK(merges >= 1);
+}
+
+TEST_CASE("fallback: the HTML report lists the merged call in its slab's section, and only there") {
+    ReconstructOptions o;
+    o.threads = 1;
+    ReconstructTrace trace;
+    o.trace = &trace;
+    const Result<Reconstruction> r = reconstruct(nested_hole_stack(), o);
+    REQUIRE_MESSAGE(r.ok(), r.error.to_string());
+    ReportOptions ro;
+    ro.timings = false;
+    const std::string page = report_html(r.value, trace, ro);
+    REQUIRE(check_report_html(page) == "");
+    const std::vector<SlabReport>& slabs = r.value.report.slabs;
+    for (std::size_t k = 0; k < slabs.size(); ++k) {
+        const std::size_t at = page.find("<section class=\"slab\" id=\"slab-" + std::to_string(k) + "\"");
+        REQUIRE_MESSAGE(at != std::string::npos, k);
+        const std::string section = page.substr(at, page.find("</section>", at) - at);
+        const SlabReport& s = slabs[k];
+        CHECK_MESSAGE((section.find("class=\"fallback\"") != std::string::npos) ==
+                          (!s.merges.empty() || s.crossing_pairs > 0 || s.contact_pairs > 0 || s.contact_edges > 0), k);
+        CHECK_MESSAGE((section.find("<ol class=\"merges\">") != std::string::npos) == !s.merges.empty(), k);
+        for (const CallMerge& m : s.merges) {
+            std::string calls;
+            for (std::uint32_t c : m.calls) calls += (calls.empty() ? "" : ", ") + std::to_string(c);
+            CHECK(section.find("<li data-calls=\"" + calls + "\">") != std::string::npos);
+        }
+        if (s.crossing_pairs > 0)
+            CHECK(section.find("Fallback: " + std::to_string(s.crossing_pairs) + " crossing") != std::string::npos);
+    }
+    REQUIRE(slabs[2].merges.size() == 1);  // the slab of the test above
 }
 
 }  // TEST_SUITE
