@@ -59,12 +59,18 @@ void report(const char* family, const Tally& t) {
                    << t.ties << " exact ties");
 }
 
+/// Points of pattern m on the lower plane (bit i set: point i is there).
+int lower_count(unsigned m) {
+    int n = 0;
+    for (int i = 0; i < 5; ++i) n += (m >> i) & 1u;
+    return n;
+}
+
 /// A random 3 + 2 pattern (sometimes 4 + 1, which takes the general path).
 unsigned random_pattern(testrng::SplitMix64& rng) {
     for (;;) {
         const unsigned m = static_cast<unsigned>(rng.below(32));
-        int n = 0;
-        for (int i = 0; i < 5; ++i) n += (m >> i) & 1u;
+        const int n = lower_count(m);
         if (n == 2 || n == 3 || (n != 0 && n != 5 && rng.below(8) == 0)) return m;
     }
 }
@@ -270,8 +276,7 @@ TEST_CASE("lifted insphere: one LiftedSphereFilter, many fifth points (the build
         unsigned m;
         for (;;) {
             m = static_cast<unsigned>(rng.below(32));
-            int lower = 0;
-            for (int i = 0; i < 5; ++i) lower += (m >> i) & 1u;
+            const int lower = lower_count(m);
             const bool four_lower = (m >> 4) & 1u;
             if ((lower == 2 && four_lower) || (lower == 3 && !four_lower)) break;
         }
