@@ -6,6 +6,8 @@
 #include <cassert>
 #include <cmath>
 #include <chrono>
+#include <condition_variable>
+#include <mutex>
 #include <thread>
 
 #include "brep_check_internal.hpp"
@@ -85,11 +87,12 @@ Error prepare_slice(Slice& slice, int index, const ReconstructOptions& options,
     return Error{};
 }
 
-/// How many slices each chunk of the stream holds, per thread: a step runs
-/// the slabs of one chunk while the next chunk is prepared, so about
-/// 2 * kChunkPerThread * threads + 1 prepared slices are alive at once;
-/// more per chunk means fewer barriers (idle threads) but more memory.
-constexpr std::size_t kChunkPerThread = 6;
+/// How many slices, per thread, may be prepared ahead of the oldest plane
+/// not yet settled (about that many plus two prepared slices are alive at
+/// once): enough ready tasks for every thread, bounded memory.
+constexpr std::size_t kAheadPerThread = 6;
+/// At least this many ahead (plane p's settling needs slice p + 1).
+constexpr std::size_t kMinAhead = 3;
 
 /// Frees what a slice's two slabs needed, keeping only its subdivided
 /// points for the assembly; the input contours go too (polygons hold copies
@@ -99,6 +102,199 @@ void drop_slice(detail::PreparedSlice& s, Slice& input, std::vector<Point2>& kee
     s = detail::PreparedSlice{};
     std::vector<Contour>().swap(input.contours);
 }
+
+/// The stream's tasks, in the order a free thread prefers them: the
+/// plane settling is a chain in plane order (the critical path), then the
+/// plane tests it can use, then slabs, then slices.
+enum class Job : std::uint8_t { None, Settle, Test, Slab, Prepare };
+
+/// The stream's outputs and its bookkeeping, shared by the threads; every
+/// field below `mu` is read and written only under it.
+struct Stream {
+    Stack& stack;
+    const ReconstructOptions& options;
+    ReconstructReport& report;
+    std::size_t n = 0, ahead = 0;
+    std::vector<detail::PreparedSlice> slices;
+    std::vector<std::vector<Point2>> points;  ///< subdivided points of dropped slices
+    std::vector<std::vector<Repair>> slice_repairs;
+    std::vector<Error> slice_errors, slab_errors;
+    std::vector<std::vector<Tri>> slab_tris;
+    std::vector<detail::SlabBuild> slab_calls;  ///< per call, until both planes are settled
+    std::vector<detail::PlaneContacts> found;   ///< plane tests run ahead of their settling
+    std::vector<double> seconds;                ///< per task: prepare i, slab n + k, planes after
+    std::uint32_t offset = 0;                   ///< mesh id of the next registered slice's vertex 0
+
+    std::mutex mu;
+    std::condition_variable wake;
+    std::size_t next_prepare = 0, registered = 0, next_slab = 0, next_test = 0, next_settle = 0;
+    std::vector<std::uint8_t> prepared, slab_done, test_state;  ///< test: 0 not run, 1 running, 2 done
+    std::vector<std::uint8_t> stale;     ///< plane test ran before its slab below was rebuilt
+    std::vector<std::uint8_t> rebuilt;   ///< settling the plane rebuilt its slab above
+    bool settling = false;               ///< a settle task is running (plane next_settle)
+    std::size_t running = 0;             ///< tasks running
+    std::size_t first_failed = kNoSlab;  ///< smallest failed slab
+    std::size_t slice_error = kNoSlab;   ///< the slice whose error ends the stream
+    static constexpr std::size_t kNoSlab = ~std::size_t{0};
+
+    Stream(Stack& st, const ReconstructOptions& o, ReconstructReport& r, unsigned threads)
+        : stack(st), options(o), report(r), n(st.slices.size()),
+          ahead(std::max(kMinAhead, kAheadPerThread * threads)), slices(n), points(n),
+          slice_repairs(n), slice_errors(n), slab_errors(n + 1), slab_tris(n + 1),
+          slab_calls(n + 1), found(n), seconds(n + (n + 1) + n + n, 0.0), prepared(n, 0),
+          slab_done(n + 1, 0), test_state(n, 0), stale(n, 0), rebuilt(n, 0) {}
+
+    /// Slice i, and the slice below slice (or slab) i; null past either end
+    /// (the virtual empty slices of the end slabs).
+    detail::PreparedSlice* slice_at(std::size_t i) { return i < n ? &slices[i] : nullptr; }
+    detail::PreparedSlice* below(std::size_t i) { return i > 0 ? &slices[i - 1] : nullptr; }
+    bool failed() const { return first_failed != kNoSlab; }
+
+    /// The next task a free thread takes, marked as started (under mu).
+    std::pair<Job, std::size_t> pick() {
+        if (slice_error != kNoSlab) return {Job::None, 0};
+        const std::size_t p = next_settle;
+        if (!failed() && !settling && p < n && slab_done[p] && slab_done[p + 1] &&
+            test_state[p] != 1) {
+            settling = true;
+            return {Job::Settle, p};
+        }
+        next_test = std::max(next_test, next_settle + (settling ? 1 : 0));
+        const std::size_t t = next_test;
+        // A test reads slabs t and t + 1; settling plane t - 1 may rebuild slab t.
+        if (!failed() && t < n && slab_done[t] && slab_done[t + 1] && test_state[t] == 0 &&
+            !(settling && next_settle + 1 == t)) {
+            test_state[t] = 1;
+            ++next_test;
+            return {Job::Test, t};
+        }
+        const std::size_t k = next_slab;
+        if (k <= n && k < first_failed && registered >= std::min(k + 1, n)) {
+            ++next_slab;
+            return {Job::Slab, k};
+        }
+        const std::size_t i = next_prepare;
+        if (i < n && (failed() || i < next_settle + ahead)) {
+            ++next_prepare;
+            return {Job::Prepare, i};
+        }
+        return {Job::None, 0};
+    }
+
+    /// Whether nothing is left to start or to wait for (under mu).
+    bool finished() const {
+        if (running > 0) return false;
+        if (slice_error != kNoSlab) return true;
+        return registered == n && (failed() || (next_slab == n + 1 && next_settle == n));
+    }
+
+    /// Registers the prepared slices in slice order: their repairs, stats
+    /// and mesh offsets; the first slice error ends the stream (under mu).
+    void register_prepared() {
+        for (; registered < n && prepared[registered]; ++registered) {
+            const std::size_t i = registered;
+            if (!slice_errors[i].ok()) {
+                slice_error = i;
+                return;
+            }
+            report.input_repairs.insert(report.input_repairs.end(), slice_repairs[i].begin(),
+                                        slice_repairs[i].end());
+            std::vector<Repair>().swap(slice_repairs[i]);
+            report.conform.push_back(slices[i].conforming.stats);
+            slices[i].mesh_offset = offset;
+            offset += static_cast<std::uint32_t>(slices[i].conforming.sub.points.size());
+        }
+    }
+
+    /// Runs one task (outside mu); each writes only its own slots.
+    void run(Job job, std::size_t x) {
+        const auto ts = Clock::now();
+        switch (job) {
+        case Job::Prepare:
+            slice_errors[x] = prepare_slice(stack.slices[x], static_cast<int>(x), options,
+                                            slice_repairs[x], slices[x]);
+            seconds[x] = since(ts);
+            return;
+        case Job::Slab:
+            slab_errors[x] = detail::run_slab(below(x), slice_at(x), static_cast<int>(x) - 1,
+                                              options, report.slabs[x], slab_calls[x]);
+            break;
+        case Job::Test:
+            found[x] = detail::find_plane_contacts(below(x), &slices[x], slice_at(x + 1), options,
+                                                   slab_calls[x], slab_calls[x + 1]);
+            break;
+        case Job::Settle: {
+            // Plane x (slice x) joins slab x (below) and slab x + 1 (above):
+            // their contacts are settled in plane order (a plane may rebuild
+            // both its slabs); then slab x is final and slice x - 1 is not
+            // needed again (slabs x - 1, x and planes x - 2 .. x are done).
+            // A test run before the plane below rebuilt slab x is run again:
+            // the same result as testing each plane in turn.
+            if (test_state[x] != 2 || stale[x])
+                found[x] = detail::find_plane_contacts(below(x), &slices[x], slice_at(x + 1),
+                                                       options, slab_calls[x], slab_calls[x + 1]);
+            rebuilt[x] = detail::settle_plane(below(x), &slices[x], slice_at(x + 1), options,
+                                              std::move(found[x]), report.slabs[x], slab_calls[x],
+                                              report.slabs[x + 1], slab_calls[x + 1]);
+            detail::flatten(slab_calls[x], slab_tris[x]);
+            if (x > 0) drop_slice(slices[x - 1], stack.slices[x - 1], points[x - 1]);
+            break;
+        }
+        case Job::None:
+            break;
+        }
+        seconds[job == Job::Slab ? n + x : job == Job::Test ? 2 * n + 1 + x : 3 * n + 1 + x] += since(ts);
+    }
+
+    /// What finishing a task changes (under mu).
+    void finish(Job job, std::size_t x) {
+        switch (job) {
+        case Job::Prepare:
+            prepared[x] = 1;
+            register_prepared();
+            break;
+        case Job::Slab:
+            slab_done[x] = 1;
+            if (!slab_errors[x].ok()) first_failed = std::min(first_failed, x);
+            break;
+        case Job::Test:
+            test_state[x] = 2;
+            break;
+        case Job::Settle:
+            // Plane x + 1's test cannot run while plane x settles: it ran
+            // before (stale now) or runs on the rebuilt slab.
+            if (rebuilt[x] && x + 1 < n && test_state[x + 1] == 2) stale[x + 1] = 1;
+            settling = false;
+            ++next_settle;
+            break;
+        case Job::None:
+            break;
+        }
+    }
+
+    /// One thread's loop: take the preferred ready task, run it, record it.
+    void work() {
+        std::unique_lock<std::mutex> lock(mu);
+        for (;;) {
+            const auto [job, x] = pick();
+            if (job == Job::None) {
+                if (finished()) {
+                    wake.notify_all();
+                    return;
+                }
+                wake.wait(lock);
+                continue;
+            }
+            ++running;
+            lock.unlock();
+            run(job, x);
+            lock.lock();
+            --running;
+            finish(job, x);
+            wake.notify_all();
+        }
+    }
+};
 
 }  // namespace
 
@@ -137,121 +333,52 @@ Result<Reconstruction> reconstruct(Stack stack, const ReconstructOptions& option
 
     // The stream. Slab k = 0 .. n lies between slice k - 1 and slice k
     // (virtual empty slices at both ends give the end caps); slice i is
-    // needed only by slabs i and i + 1. The slices are cut into chunks
-    // [a, b); step s prepares chunk s while it runs the slabs k in [a, b) of
-    // chunk s - 1 (and slab n after the last), one parallel_for over both
-    // kinds of task; then slices no later slab needs are dropped. Every
-    // task writes only its own slot, and errors and repairs are taken in
-    // slice order, so the result is the same for any thread count and the
-    // same as preparing everything first: the first slice error wins over
-    // any slab error, then the first slab error.
+    // needed only by slabs i and i + 1 and the planes i - 1 .. i + 1. The
+    // threads take tasks as they become ready (Stream::pick): prepare slice
+    // i (at most `ahead` slices past the oldest unsettled plane), then in
+    // slice order register it (repairs, stats, mesh offset); slab k once
+    // slices k - 1 and k are registered; the test of plane p once slabs p
+    // and p + 1 are done; the settling of plane p (slab p final, slice p - 1
+    // dropped) in plane order. No barrier: a thread waits only when nothing
+    // is ready. Every task writes only its own slots, registration and
+    // settling go in slice order, so the result is the same for any thread
+    // count and the same as preparing everything first: the first slice
+    // error wins over any slab error, then the first slab error (after a
+    // slab fails, the slabs below it still run, the slices are all
+    // prepared, the planes are not settled).
     t0 = Clock::now();
-    const std::size_t chunk = std::max<std::size_t>(1, kChunkPerThread * threads);
-    const std::size_t chunks = (n + chunk - 1) / chunk;
-    std::vector<detail::PreparedSlice> slices(n);
-    std::vector<std::vector<Point2>> points(n);  // subdivided points of dropped slices
-    std::vector<std::vector<Repair>> slice_repairs(n);
-    std::vector<Error> slice_errors(n);
     report.slabs.assign(n + 1, SlabReport{});
-    std::vector<std::vector<Tri>> slab_tris(n + 1);
-    std::vector<detail::SlabBuild> slab_calls(n + 1);  // per call, until both planes are settled
-    std::size_t next_plane = 0;  // slice planes below it are settled (settle_plane)
-    std::vector<Error> slab_errors(n + 1);
-    std::vector<double> task_seconds(n + n + 1, 0.0);  // prepare i, then slab k at n + k
-    bool slab_failed = false;
-    std::uint32_t offset = 0;
-    // Slice i, and the slice below slice (or slab) i; null past either end
-    // (the virtual empty slices of the end slabs).
-    auto slice_at = [&](std::size_t i) { return i < n ? &slices[i] : nullptr; };
-    auto below = [&](std::size_t i) { return i > 0 ? &slices[i - 1] : nullptr; };
-    for (std::size_t step = 0; step <= chunks; ++step) {
-        const std::size_t pa = std::min(n, step * chunk), pb = std::min(n, pa + chunk);
-        const std::size_t sa = step == 0 ? 0 : std::min(n, (step - 1) * chunk);
-        const std::size_t sb = step == chunks ? n + 1 : (step == 0 ? 0 : pa);
-        const std::size_t slab_tasks = slab_failed ? 0 : sb - sa;
-        detail::parallel_for(slab_tasks + (pb - pa), threads, [&](std::size_t t) {
-            const auto ts = Clock::now();
-            if (t < slab_tasks) {  // slabs first: they free memory soonest
-                const std::size_t k = sa + t;
-                slab_errors[k] = detail::run_slab(below(k), slice_at(k), static_cast<int>(k) - 1,
-                                                  options, report.slabs[k], slab_calls[k]);
-                task_seconds[n + k] = since(ts);
-                return;
-            }
-            const std::size_t i = pa + (t - slab_tasks);
-            slice_errors[i] = prepare_slice(stack.slices[i], static_cast<int>(i), options,
-                                            slice_repairs[i], slices[i]);
-            task_seconds[i] = since(ts);
-        });
-        for (std::size_t k = sa; k < sa + slab_tasks && !slab_failed; ++k)
-            slab_failed = !slab_errors[k].ok();
-        for (std::size_t i = pa; i < pb; ++i) {
-            if (!slice_errors[i].ok()) {
-                result.error = slice_errors[i];
-                if (result.error.where.file.empty()) result.error.where.file = stack.file;
-                return result;
-            }
-            report.input_repairs.insert(report.input_repairs.end(), slice_repairs[i].begin(),
-                                        slice_repairs[i].end());
-            std::vector<Repair>().swap(slice_repairs[i]);
-            report.conform.push_back(slices[i].conforming.stats);
-            slices[i].mesh_offset = offset;
-            offset += static_cast<std::uint32_t>(slices[i].conforming.sub.points.size());
-        }
-        // Plane p (slice p) joins slab p (below) and slab p + 1 (above): once
-        // both are done, their contacts in the plane are settled, in plane
-        // order (a plane may rebuild both its slabs); then slab p is final.
-        // The ready planes are first tested on the threads (the test reads
-        // only its two slabs); a plane whose slab below was just rebuilt by
-        // the plane under it is tested again when its turn comes. Same
-        // result as testing each plane in turn, hence for any chunking and
-        // thread count.
-        if (!slab_failed && next_plane < n && next_plane + 1 < sb) {
-            const std::size_t p0 = next_plane, p1 = std::min(n, sb - 1);
-            std::vector<detail::PlaneContacts> found(p1 - p0);
-            detail::parallel_for(p1 - p0, threads, [&](std::size_t t) {
-                const std::size_t p = p0 + t;
-                found[t] = detail::find_plane_contacts(below(p), &slices[p], slice_at(p + 1),
-                                                       options, slab_calls[p], slab_calls[p + 1]);
-            });
-            bool stale = false;  // slab next_plane changed since its plane was tested
-            for (; next_plane < p1; ++next_plane) {
-                const std::size_t p = next_plane;
-                if (stale)
-                    found[p - p0] = detail::find_plane_contacts(
-                        below(p), &slices[p], slice_at(p + 1), options, slab_calls[p],
-                        slab_calls[p + 1]);
-                stale = detail::settle_plane(below(p), &slices[p], slice_at(p + 1), options,
-                                             std::move(found[p - p0]), report.slabs[p],
-                                             slab_calls[p], report.slabs[p + 1],
-                                             slab_calls[p + 1]);
-                detail::flatten(slab_calls[p], slab_tris[p]);
-            }
-        }
-        if (next_plane == n && sb == n + 1) detail::flatten(slab_calls[n], slab_tris[n]);
-        // Slabs up to sb - 1 are done and planes below next_plane settled:
-        // slice i is needed by slabs i, i + 1 and planes i - 1 .. i + 1, so
-        // slices below min(sb, next_plane) - 1 are not needed again (below
-        // sb - 1 once every plane is settled), nor any once a slab failed.
-        const std::size_t settled = next_plane == n ? sb : std::min(sb, next_plane);
-        const std::size_t done = slab_failed ? pb : (settled == 0 ? 0 : settled - 1);
-        for (std::size_t i = sa < 2 ? 0 : sa - 2; i < std::min(done, n); ++i)
-            if (points[i].empty())
-                drop_slice(slices[i], stack.slices[i], points[i]);
+    Stream stream(stack, options, report, threads);
+    {
+        std::vector<std::thread> pool;
+        for (unsigned t = 1; t < threads; ++t) pool.emplace_back([&stream] { stream.work(); });
+        stream.work();
+        for (std::thread& t : pool) t.join();
     }
-    for (const Error& e : slab_errors)
+    if (stream.slice_error != Stream::kNoSlab) {
+        result.error = stream.slice_errors[stream.slice_error];
+        if (result.error.where.file.empty()) result.error.where.file = stack.file;
+        return result;
+    }
+    for (const Error& e : stream.slab_errors)
         if (!e.ok()) {
             result.error = e;
             return result;
         }
+    detail::flatten(stream.slab_calls[n], stream.slab_tris[n]);
+    for (std::size_t i = 0; i < n; ++i)
+        if (stream.points[i].empty())
+            drop_slice(stream.slices[i], stack.slices[i], stream.points[i]);
+    std::vector<std::vector<Tri>>& slab_tris = stream.slab_tris;
+    std::vector<std::vector<Point2>>& points = stream.points;
     // Prepare and slab tasks overlap: the stream's wall time is split
     // between them in proportion to their summed task times.
     {
         const double wall = since(t0);
         double prep = 0.0, all = 0.0;
-        for (std::size_t i = 0; i < task_seconds.size(); ++i) {
-            all += task_seconds[i];
-            if (i < n) prep += task_seconds[i];
+        for (std::size_t i = 0; i < stream.seconds.size(); ++i) {
+            all += stream.seconds[i];
+            if (i < n) prep += stream.seconds[i];
         }
         const double share = all > 0.0 ? prep / all : 0.0;
         report.seconds_prepare += wall * share;

@@ -46,6 +46,11 @@ namespace {
 
 using Tri = std::array<std::uint32_t, 3>;
 
+/// Tasks that allocate and first touch the big arrays: the per-triangle
+/// and the per-vertex ones (and the mesh's vertices and triangles, 24 and
+/// 12 bytes each for about twice as many triangles) are of similar size.
+constexpr std::size_t kFirstTouchTasks = 2;
+
 /// Triangle classes (see the header comment).
 constexpr std::uint8_t kLower = 0, kUpper = 1, kLateral = 2;
 
@@ -203,11 +208,19 @@ AssemblyCounts assemble_slabs(std::vector<std::vector<Tri>>& slab_tris,
     Soup s{slab_tris, slice_begin, std::vector<std::uint32_t>(n + 2, 0), {}, {}, {}, {}, {}};
     for (std::size_t k = 0; k <= n; ++k)
         s.tri_begin[k + 1] = s.tri_begin[k] + static_cast<std::uint32_t>(slab_tris[k].size());
-    s.cls.assign(s.tri_begin[n + 1], 0);
-    s.gone.assign(s.tri_begin[n + 1], 0);
-    s.parent.assign(slice_begin[n], 0);
-    s.lateral.assign(slice_begin[n], 0);
-    s.rank.assign(slice_begin[n], kNone);
+    // Fresh arrays cost a page fault per 4 KB page on first touch (about
+    // 15 us each on a virtual machine, kFirstTouchTasks): the per-triangle
+    // and the per-vertex arrays are filled on two threads.
+    parallel_for(kFirstTouchTasks, threads, [&](std::size_t task) {
+        if (task == 0) {
+            s.cls.assign(s.tri_begin[n + 1], 0);
+            s.gone.assign(s.tri_begin[n + 1], 0);
+            s.lateral.assign(slice_begin[n], 0);
+        } else {
+            s.parent.assign(slice_begin[n], 0);
+            s.rank.assign(slice_begin[n], kNone);
+        }
+    });
 
     // Step 1 on the lateral triangles, per slab; steps 1 and 2 on the flat
     // ones and the used vertices, per plane.
@@ -236,8 +249,10 @@ AssemblyCounts assemble_slabs(std::vector<std::vector<Tri>>& slab_tris,
         tri_first[k + 1] = tri_first[k] + static_cast<std::uint32_t>(std::count(
             s.gone.begin() + s.tri_begin[k], s.gone.begin() + s.tri_begin[k + 1], std::uint8_t{0}));
     if (tri_first[n + 1] == 0) return counts;
-    mesh.vertices.resize(vertex_first[n]);
-    mesh.triangles.resize(tri_first[n + 1]);
+    parallel_for(kFirstTouchTasks, threads, [&](std::size_t task) {  // same sizes in bytes, about
+        if (task == 0) mesh.vertices.resize(vertex_first[n]);
+        else mesh.triangles.resize(tri_first[n + 1]);
+    });
     parallel_for(n + n + 1, threads, [&](std::size_t task) {
         if (task < n) {  // slice task: its used vertices
             const std::vector<Point2>& pts = points[task];
