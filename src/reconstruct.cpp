@@ -323,9 +323,13 @@ Result<Reconstruction> reconstruct(Stack stack, const ReconstructOptions& option
         for (const Slice& sl : stack.slices)
             for (const Contour& c : sl.contours) box.add(bounding_box(c.points));
         const double diag = std::hypot(box.width(), box.height());
-        if (diag > 0.0)
-            for (Slice& sl : stack.slices)
-                report.resampled_points += resample_long_edges(sl, diag * options.max_edge_fraction);
+        if (diag > 0.0) {  // per slice on the threads, counts summed in slice order
+            std::vector<std::uint64_t> added(stack.slices.size(), 0);
+            detail::parallel_for(stack.slices.size(), threads, [&](std::size_t i) {
+                added[i] = resample_long_edges(stack.slices[i], diag * options.max_edge_fraction);
+            });
+            for (std::uint64_t a : added) report.resampled_points += a;
+        }
     }
     const std::size_t n = stack.slices.size();
     report.seconds_prepare = since(t0);
