@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "../src/brep_check_internal.hpp"
 #include "../src/brep_internal.hpp"
 #include "bench_util.hpp"
 #include "cmbg/brep.hpp"
@@ -62,6 +63,43 @@ bool self_intersection_rows(const std::string& what, const cmbg::TriangleMesh& m
     return ok;
 }
 
+/// Rows of the pipeline's check with its pinch repair on `mesh` (case
+/// `what`), 1 thread: seconds of the topology pass with its defects plus
+/// the local plan and report update, and of the plan and update alone;
+/// then the mesh is repaired and the updated report is compared with a
+/// second topology pass. False if they differ.
+bool repair_rows(const std::string& what, cmbg::TriangleMesh& mesh) {
+    namespace d = cmbg::detail;
+    const double n = static_cast<double>(mesh.triangles.size());
+    d::TopologyDefects defects;
+    cmbg::MeshReport before, rep;
+    d::PinchPlan plan;
+    bool exact = false;
+    const double t_all = bench::best_time([&] {
+        before = d::check_topology(mesh, 1, &defects);
+        rep = before;
+        plan = d::plan_pinch_repair(mesh, defects.candidates);
+        exact = d::update_report_after_repair(rep, defects, plan);
+    });
+    const double t_local = bench::best_time([&] {
+        rep = before;
+        plan = d::plan_pinch_repair(mesh, defects.candidates);
+        exact = d::update_report_after_repair(rep, defects, plan);
+    });
+    char note[200];
+    std::snprintf(note, sizeof note, "%u pinched, %u non-manifold edges, %zu candidates, %u split (+%u vertices), report %s",
+                  before.pinched_vertices, before.nonmanifold_edges, defects.candidates.vertices.size(),
+                  plan.report.vertices_split, plan.report.vertices_added, exact ? "updated" : "checked again");
+    bench::row("brep", what + ": topology + local pinch repair, 1 thread", n, "seconds", t_all, note);
+    bench::row("brep", what + ": local pinch repair (plan + report update)", n, "seconds", t_local, note);
+    d::apply_pinch_repair(mesh, plan);
+    const cmbg::MeshReport again = d::check_topology(mesh, 1);
+    if (!exact) rep = again;
+    bench::row("brep", what + ": peak RSS after the repair rows", n, "MiB",
+               bench::peak_rss_bytes() / (1024.0 * 1024.0));
+    return cmbg::to_json(rep) == cmbg::to_json(again);
+}
+
 struct Series {
     std::string what;
     std::vector<double> n, t;
@@ -72,10 +110,10 @@ struct Series {
 int main(int argc, char** argv) {
     if (argc > 1) {
         for (int i = 1; i < argc; ++i) {
-            const cmbg::Result<cmbg::TriangleMesh> m = cmbg::read_mesh_file(argv[i]);
-            if (!m.ok() || !self_intersection_rows(argv[i], m.value)) {
+            cmbg::Result<cmbg::TriangleMesh> m = cmbg::read_mesh_file(argv[i]);
+            if (!m.ok() || !repair_rows(argv[i], m.value) || !self_intersection_rows(argv[i], m.value)) {
                 bench::row("brep", std::string(argv[i]) + ": RESULT CHECK FAILED", 0, "ok", 0.0,
-                           m.ok() ? "not clean" : m.error.message);
+                           m.ok() ? "updated report differs, or not clean" : m.error.message);
                 return 1;
             }
         }

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <cstring>
 #include <numeric>
+#include <utility>
 #include <vector>
 
 #include "cmbg/brep.hpp"
@@ -142,6 +143,43 @@ inline void corners_by_vertex(const HalfedgeMesh& hm, std::vector<std::uint32_t>
     for (std::uint32_t h = 0; h < nh; ++h)
         if (hm.edge[h] != kNone) corners[fill[hm.source({h}).idx]++] = h;
 }
+
+/// One fan of a split vertex in a PinchPlan.
+struct PinchFan {
+    std::uint32_t vertex = kNone;    ///< the vertex split
+    std::uint32_t id = kNone;        ///< the fan's vertex after the repair (vertex itself for the first)
+    std::uint32_t star_pos = kNone;  ///< position of the fan's smallest corner in the stars given
+};
+
+/// What repair_pinches does to a mesh, decided without changing it
+/// (brep_repair.cpp): the report, the copies to append and the corners to
+/// point at them. Only vertices whose stars were given can split.
+struct PinchPlan {
+    RepairReport report;
+    std::vector<std::uint32_t> copied;  ///< per new vertex, in append order: the vertex it copies
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> rewrites;  ///< (corner 3f + i, new vertex)
+    std::vector<PinchFan> fans;         ///< every fan of every split vertex, by (vertex, fan)
+    bool plain = true;                  ///< every edge at a split vertex has exactly two faces
+};
+
+/// Some vertices with their usable corners (faces of three distinct
+/// in-range indices): corners[begin[i] .. begin[i + 1]) are those of
+/// vertices[i], ascending; vertices ascending.
+struct VertexStars {
+    std::vector<std::uint32_t> vertices;
+    std::vector<std::uint32_t> begin;    ///< per listed vertex + 1
+    std::vector<std::uint32_t> corners;
+};
+
+/// What repair_pinches does to the mesh, deciding each listed vertex from
+/// its star alone: exactly repair_pinches' copies, order and report when
+/// every vertex it would split is listed (pinched vertices and endpoints
+/// of edges with more than two faces are enough; an edge with more than
+/// two faces is counted at its lower endpoint). O(star sizes x log).
+[[nodiscard]] PinchPlan plan_pinch_repair(const TriangleMesh& mesh, const VertexStars& stars);
+
+/// Applies a plan made on this mesh: appends the copies, rewrites the corners.
+void apply_pinch_repair(TriangleMesh& mesh, const PinchPlan& plan);
 
 /// find_self_intersections (brep.hpp) on up to `threads` threads: the same
 /// report, field for field, for any thread count (brep_intersect.cpp).

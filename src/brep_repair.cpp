@@ -26,40 +26,65 @@
 // each other fan a new copy of itself (same coordinates), appended in
 // (vertex, fan) order. Step 1's pairing turns into vertex splits at the
 // edge's endpoints here, which separates the edge.
+//
+// Locality: every face around an edge at v has v, so v's fans are decided
+// by v's star alone (its corners, the halfedges into and out of v grouped
+// by their other endpoint, which are exactly the edges at v with all their
+// faces). plan_pinch_repair decides the listed vertices this way without
+// changing the mesh, apply_pinch_repair carries the plan out, and
+// repair_pinches lists every vertex. The pipeline lists only the topology
+// check's pinched vertices and endpoints of non-manifold edges (no other
+// vertex can split: with two-face edges only, the fans are the check's) and
+// updates the check's report instead of checking again
+// (update_report_after_repair, at the end).
 #include <algorithm>
+#include <cassert>
+#include <iterator>
+#include <numeric>
 #include <utility>
 
+#include "brep_check_internal.hpp"
 #include "brep_internal.hpp"
 #include "cmbg/brep.hpp"
 #include "cmbg/predicates.hpp"
 
 namespace cmbg {
+namespace detail {
 namespace {
+
+/// Start vertex of halfedge h.
+std::uint32_t source(const TriangleMesh& m, std::uint32_t h) { return m.triangles[h / 3][h % 3]; }
+/// End vertex of halfedge h.
+std::uint32_t target(const TriangleMesh& m, std::uint32_t h) { return source(m, next(HalfedgeId{h}).idx); }
 
 /// A face around an edge: its halfedge there, third vertex and angular class.
 struct Wing {
     std::uint32_t halfedge = kNone;
-    Point3 apex;   ///< the face's vertex off the edge
-    int half = 0;  ///< 0: reference ray, 1: first half-turn, 2: opposite ray, 3: second half-turn
-    bool forward = false;  ///< uses the edge as a->b
+    std::uint32_t pos = 0;  ///< index of the halfedge in the edge's list
+    Point3 apex;            ///< the face's vertex off the edge
+    int half = 0;           ///< 0: reference ray, 1: first half-turn, 2: opposite ray, 3: second half-turn
+    bool forward = false;   ///< uses the edge as a->b
 };
 
-/// Pairs the faces around a non-manifold edge (see step 1); false when the
-/// face directions do not alternate. pair[] is filled for matched faces.
-bool pair_around_edge(const TriangleMesh& mesh, const HalfedgeMesh& hm, EdgeId e,
-                      std::vector<std::uint32_t>& pair) {
-    const std::uint32_t h0 = hm.edge_halfedges[hm.edge_begin[e.idx]];
-    const std::uint32_t va = std::min(hm.source({h0}).idx, hm.target({h0}).idx);
-    const std::uint32_t vb = std::max(hm.source({h0}).idx, hm.target({h0}).idx);
+/// Pairs the faces around an edge with more than two faces (see step 1),
+/// given its halfedges[0 .. n) in ascending order; each matched pair of
+/// positions in that list goes to `pairs`. False when the face directions
+/// do not alternate (some face stays unmatched).
+bool pair_around_edge(const TriangleMesh& mesh, const std::uint32_t* halfedges, std::size_t n,
+                      std::vector<Wing>& wings, std::vector<std::pair<std::uint32_t, std::uint32_t>>& pairs) {
+    const std::uint32_t h0 = halfedges[0];
+    const std::uint32_t va = std::min(source(mesh, h0), target(mesh, h0));
+    const std::uint32_t vb = std::max(source(mesh, h0), target(mesh, h0));
     const Point3& a = mesh.vertices[va];
     const Point3& b = mesh.vertices[vb];
 
-    std::vector<Wing> wings;
-    for (std::uint32_t k = hm.edge_begin[e.idx]; k < hm.edge_begin[e.idx + 1]; ++k) {
+    wings.clear();
+    for (std::size_t k = 0; k < n; ++k) {
         Wing w;
-        w.halfedge = hm.edge_halfedges[k];
-        w.apex = mesh.vertices[hm.source(prev(HalfedgeId{w.halfedge})).idx];
-        w.forward = hm.source({w.halfedge}).idx == va;
+        w.halfedge = halfedges[k];
+        w.pos = static_cast<std::uint32_t>(k);
+        w.apex = mesh.vertices[source(mesh, prev(HalfedgeId{w.halfedge}).idx)];
+        w.forward = source(mesh, w.halfedge) == va;
         wings.push_back(w);
     }
     // Reference: the first face with nonzero area; a projection where it keeps its area.
@@ -67,11 +92,11 @@ bool pair_around_edge(const TriangleMesh& mesh, const HalfedgeMesh& hm, EdgeId e
     std::size_t ref = 0;
     for (; ref < wings.size() && drop < 0; ++ref)
         for (int d = 2; d >= 0 && drop < 0; --d)
-            if (orient2d(detail::project(a, d), detail::project(b, d), detail::project(wings[ref].apex, d)) != Sign::Zero)
+            if (orient2d(project(a, d), project(b, d), project(wings[ref].apex, d)) != Sign::Zero)
                 drop = d;
     if (drop < 0) return false;  // every face degenerate: no angles to sort by
     const Point3 c_ref = wings[ref - 1].apex;
-    const Sign ref_side = orient2d(detail::project(a, drop), detail::project(b, drop), detail::project(c_ref, drop));
+    const Sign ref_side = orient2d(project(a, drop), project(b, drop), project(c_ref, drop));
     for (Wing& w : wings) {
         const Sign s = orient3d(a, b, c_ref, w.apex);
         if (s == Sign::Negative) {
@@ -79,7 +104,7 @@ bool pair_around_edge(const TriangleMesh& mesh, const HalfedgeMesh& hm, EdgeId e
         } else if (s == Sign::Positive) {
             w.half = 3;
         } else {
-            const Sign side = orient2d(detail::project(a, drop), detail::project(b, drop), detail::project(w.apex, drop));
+            const Sign side = orient2d(project(a, drop), project(b, drop), project(w.apex, drop));
             w.half = side == negate(ref_side) ? 2 : 0;  // on the line ab (degenerate): ray 0
         }
     }
@@ -91,73 +116,207 @@ bool pair_around_edge(const TriangleMesh& mesh, const HalfedgeMesh& hm, EdgeId e
         }
         return p.halfedge < q.halfedge;
     });
-    const std::size_t n = wings.size();
-    bool all = true;
-    std::vector<char> matched(n, 0);
+    std::size_t matched = 0;
+    std::vector<char> used(n, 0);
     for (std::size_t i = 0; i < n; ++i) {
         const std::size_t j = (i + 1) % n;
-        if (wings[i].forward || !wings[j].forward || matched[i] || matched[j]) continue;
-        matched[i] = matched[j] = 1;
-        pair[wings[i].halfedge] = wings[j].halfedge;
-        pair[wings[j].halfedge] = wings[i].halfedge;
+        if (wings[i].forward || !wings[j].forward || used[i] || used[j]) continue;
+        used[i] = used[j] = 1;
+        matched += 2;
+        pairs.emplace_back(wings[i].pos, wings[j].pos);
     }
-    for (char m : matched) all = all && m;
-    return all;
+    return matched == n;
+}
+
+/// A halfedge into or out of the vertex being decided.
+struct Incident {
+    std::uint32_t other;     ///< its endpoint other than the vertex
+    std::uint32_t halfedge;
+    std::uint32_t local;     ///< its face's corner at the vertex, as an index into the star
+};
+
+/// Reused buffers of plan_vertex.
+struct Scratch {
+    std::vector<Incident> incident;
+    std::vector<std::uint32_t> halfedges;
+    std::vector<Wing> wings;
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
+    std::vector<std::uint32_t> parent;
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> fan_corner;  ///< (fan root, corner index)
+};
+
+/// Decides vertex v from its corners star[0 .. d) (ascending; at position
+/// offset of the stars given): pairs the faces around each edge at v,
+/// joins the corners into fans, and adds v's split, if any, to the plan.
+void plan_vertex(const TriangleMesh& mesh, std::uint32_t v, const std::uint32_t* star, std::uint32_t d,
+                 std::uint32_t offset, Scratch& s, PinchPlan& plan) {
+    s.incident.clear();
+    for (std::uint32_t j = 0; j < d; ++j) {
+        const std::uint32_t c = star[j], p = prev(HalfedgeId{c}).idx;
+        s.incident.push_back({target(mesh, c), c, j});
+        s.incident.push_back({source(mesh, p), p, j});
+    }
+    std::sort(s.incident.begin(), s.incident.end(), [](const Incident& x, const Incident& y) {
+        return x.other != y.other ? x.other < y.other : x.halfedge < y.halfedge;
+    });
+    s.parent.resize(d);
+    std::iota(s.parent.begin(), s.parent.end(), std::uint32_t{0});
+    auto find = [&s](std::uint32_t x) {
+        while (s.parent[x] != x) x = s.parent[x] = s.parent[s.parent[x]];
+        return x;
+    };
+    auto unite = [&](std::uint32_t x, std::uint32_t y) {  // the smaller index (corner) is the root
+        x = find(x);
+        y = find(y);
+        if (x != y) s.parent[std::max(x, y)] = std::min(x, y);
+    };
+    bool plain = true;  // every edge at v has two faces
+    for (std::size_t a = 0, b = 0; a < s.incident.size(); a = b) {
+        while (b < s.incident.size() && s.incident[b].other == s.incident[a].other) ++b;
+        const std::size_t n = b - a;
+        if (n != 2) plain = false;
+        if (n == 2) {
+            unite(s.incident[a].local, s.incident[a + 1].local);  // twins
+        } else if (n > 2) {
+            s.halfedges.clear();
+            for (std::size_t k = a; k < b; ++k) s.halfedges.push_back(s.incident[k].halfedge);
+            s.pairs.clear();
+            const bool all = pair_around_edge(mesh, s.halfedges.data(), n, s.wings, s.pairs);
+            if (v < s.incident[a].other) {  // counted once, at the lower endpoint
+                if (all) ++plan.report.edges_split;
+                else ++plan.report.edges_unpaired;
+            }
+            for (const auto& [p, q] : s.pairs) unite(s.incident[a + p].local, s.incident[a + q].local);
+        }
+    }
+
+    // Fans in order of their roots (smallest corners); the first keeps v,
+    // each further fan gets a new copy.
+    s.fan_corner.clear();
+    for (std::uint32_t j = 0; j < d; ++j) s.fan_corner.emplace_back(find(j), j);
+    std::sort(s.fan_corner.begin(), s.fan_corner.end());
+    const std::uint32_t nv = static_cast<std::uint32_t>(mesh.vertices.size());
+    std::uint32_t current = v;
+    for (std::size_t i = 0; i < s.fan_corner.size(); ++i) {
+        if (i > 0 && s.fan_corner[i].first != s.fan_corner[i - 1].first) {
+            if (current == v) {  // its second fan
+                ++plan.report.vertices_split;
+                if (plan.report.first_split_vertices.size() < kReportListed)
+                    plan.report.first_split_vertices.push_back(v);
+                if (!plain) plan.plain = false;
+                plan.fans.push_back({v, v, offset + s.fan_corner[0].second});
+            }
+            current = nv + static_cast<std::uint32_t>(plan.copied.size());
+            plan.copied.push_back(v);
+            ++plan.report.vertices_added;
+            plan.fans.push_back({v, current, offset + s.fan_corner[i].second});
+        }
+        if (current != v) plan.rewrites.emplace_back(star[s.fan_corner[i].second], current);
+    }
 }
 
 }  // namespace
 
-RepairReport repair_pinches(TriangleMesh& mesh) {
-    RepairReport rep;
-    HalfedgeMesh hm = build_halfedges(mesh);
-    const std::uint32_t nf = hm.face_count();
-
-    // The pairing starts from the twins; hm.twin is not read again, so it
-    // is taken over instead of copied.
-    std::vector<std::uint32_t> pair = std::move(hm.twin);
-    for (std::uint32_t e = 0; e < hm.edge_count(); ++e) {
-        if (hm.edge_valence({e}) <= 2) continue;
-        if (pair_around_edge(mesh, hm, {e}, pair)) ++rep.edges_split;
-        else ++rep.edges_unpaired;
+PinchPlan plan_pinch_repair(const TriangleMesh& mesh, const VertexStars& stars) {
+    PinchPlan plan;
+    Scratch scratch;
+    for (std::size_t i = 0; i < stars.vertices.size(); ++i) {
+        const std::uint32_t b = stars.begin[i], e = stars.begin[i + 1];
+        plan_vertex(mesh, stars.vertices[i], stars.corners.data() + b, e - b, b, scratch, plan);
     }
+    return plan;
+}
 
-    detail::UnionFind fans(3 * std::size_t{nf});
-    for (std::uint32_t h = 0; h < 3 * nf; ++h) {
-        const std::uint32_t g = pair[h];
-        if (g == kNone || g < h) continue;
-        const std::uint32_t s = hm.source({h}).idx, t = hm.target({h}).idx;
-        fans.unite(detail::corner_at(hm, h, s), detail::corner_at(hm, g, s));
-        fans.unite(detail::corner_at(hm, h, t), detail::corner_at(hm, g, t));
+void apply_pinch_repair(TriangleMesh& mesh, const PinchPlan& plan) {
+    mesh.vertices.reserve(mesh.vertices.size() + plan.copied.size());
+    for (std::uint32_t v : plan.copied) {
+        const Point3 copy = mesh.vertices[v];
+        mesh.vertices.push_back(copy);
     }
+    for (const auto& [corner, id] : plan.rewrites) mesh.triangles[corner / 3][corner % 3] = id;
+}
 
-    // Per vertex: its fans in order of their roots (smallest corners); the
-    // first keeps the vertex, each further fan gets a new copy.
-    std::vector<std::uint32_t> star_begin, star;
-    detail::corners_by_vertex(hm, star_begin, star);
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> fan_corner;  // (root, corner)
-    for (std::uint32_t v = 0; v < hm.vertex_count; ++v) {
-        fan_corner.clear();
-        for (std::uint32_t k = star_begin[v]; k < star_begin[v + 1]; ++k)
-            fan_corner.emplace_back(fans.find(star[k]), star[k]);
-        std::sort(fan_corner.begin(), fan_corner.end());
-        std::uint32_t current = v;
-        for (std::size_t i = 0; i < fan_corner.size(); ++i) {
-            if (i > 0 && fan_corner[i].first != fan_corner[i - 1].first) {
-                if (current == v) {  // its second fan
-                    ++rep.vertices_split;
-                    if (rep.first_split_vertices.size() < kReportListed)
-                        rep.first_split_vertices.push_back(v);
-                }
-                current = static_cast<std::uint32_t>(mesh.vertices.size());
-                const Point3 copy = mesh.vertices[v];
-                mesh.vertices.push_back(copy);
-                ++rep.vertices_added;
+bool update_report_after_repair(MeshReport& rep, const TopologyDefects& defects, const PinchPlan& plan) {
+    if (plan.copied.empty()) return true;  // nothing changed
+    if (rep.invalid_triangles != 0 || !plan.plain) return false;
+    // Every edge at a split vertex keeps its two faces (they are twins, so
+    // one fan, so one copy): edges, boundary, orientation and the
+    // components' faces, edges and volumes stay. The split vertices were
+    // pinched (their fans are the check's fans) and none is now, nor any
+    // copy (one fan each); a neighbour's corners stay joined through the
+    // same edges, so nothing else changes.
+    const std::uint32_t added = static_cast<std::uint32_t>(plan.copied.size());
+    rep.vertices += added;
+    rep.coincident_vertices += added;  // each copy repeats its vertex's point
+
+    std::vector<std::uint32_t> split;
+    for (const PinchFan& f : plan.fans)
+        if (f.id == f.vertex) split.push_back(f.vertex);
+    std::vector<std::uint32_t> pinched;
+    std::set_difference(defects.pinched.begin(), defects.pinched.end(), split.begin(), split.end(),
+                        std::back_inserter(pinched));
+    assert(pinched.size() + split.size() == defects.pinched.size());
+    rep.pinched_vertices = static_cast<std::uint32_t>(pinched.size());
+    rep.first_pinched.assign(pinched.begin(),
+                             pinched.begin() + static_cast<std::ptrdiff_t>(std::min(pinched.size(), kReportListed)));
+
+    // Per split vertex: each fan lies in one component; a component with m
+    // of its fans gains m - 1 vertices and loses one pinched vertex.
+    std::vector<std::uint32_t> touching = defects.pinched_touching;
+    std::vector<std::uint32_t> comps, touched;
+    for (std::size_t a = 0, b = 0; a < plan.fans.size(); a = b) {
+        comps.clear();
+        while (b < plan.fans.size() && plan.fans[b].vertex == plan.fans[a].vertex)
+            comps.push_back(defects.candidate_component[plan.fans[b++].star_pos]);
+        std::sort(comps.begin(), comps.end());
+        for (std::size_t i = 0; i < comps.size(); ++i) {
+            ComponentInfo& c = rep.components[comps[i]];
+            if (i > 0 && comps[i] == comps[i - 1]) {
+                ++c.vertices;
+            } else {
+                --touching[comps[i]];
+                touched.push_back(comps[i]);
             }
-            const std::uint32_t corner = fan_corner[i].second;
-            mesh.triangles[corner / 3][corner % 3] = current;
         }
     }
-    return rep;
+    for (std::uint32_t k : touched) {
+        ComponentInfo& c = rep.components[k];
+        c.manifold = defects.edge_manifold[k] && touching[k] == 0;
+        c.orientable = c.manifold && defects.parity_consistent[k];
+        c.euler = static_cast<long long>(c.vertices) - static_cast<long long>(c.edges) +
+                  static_cast<long long>(c.faces);
+        c.genus = c.closed && c.manifold && c.orientable ? static_cast<int>((2 - c.euler) / 2) : -1;
+    }
+    return true;
+}
+
+}  // namespace detail
+
+RepairReport repair_pinches(TriangleMesh& mesh) {
+    // Every vertex with its usable corners (counting sort by vertex).
+    const std::uint32_t nv = static_cast<std::uint32_t>(mesh.vertices.size());
+    const std::uint32_t nf = static_cast<std::uint32_t>(mesh.triangles.size());
+    auto usable = [&](const std::array<std::uint32_t, 3>& t) {
+        return t[0] < nv && t[1] < nv && t[2] < nv && t[0] != t[1] && t[1] != t[2] && t[2] != t[0];
+    };
+    detail::VertexStars all;
+    all.vertices.resize(nv);
+    std::iota(all.vertices.begin(), all.vertices.end(), std::uint32_t{0});
+    all.begin.assign(std::size_t{nv} + 1, 0);
+    for (const auto& t : mesh.triangles)
+        if (usable(t))
+            for (std::uint32_t v : t) ++all.begin[v + 1];
+    for (std::size_t v = 0; v < nv; ++v) all.begin[v + 1] += all.begin[v];
+    all.corners.resize(all.begin[nv]);
+    {
+        std::vector<std::uint32_t> fill(all.begin.begin(), all.begin.end() - 1);
+        for (std::uint32_t f = 0; f < nf; ++f)
+            if (usable(mesh.triangles[f]))
+                for (std::uint32_t i = 0; i < 3; ++i) all.corners[fill[mesh.triangles[f][i]]++] = 3 * f + i;
+    }
+    const detail::PinchPlan plan = detail::plan_pinch_repair(mesh, all);
+    detail::apply_pinch_repair(mesh, plan);
+    return plan.report;
 }
 
 }  // namespace cmbg

@@ -19,6 +19,10 @@
 // each writing its own slots or counts merged in range order; face and
 // orientation union-finds, components and loops stay sequential. The
 // report is the same for any thread count.
+//
+// On request the pass also returns what the pinch repair needs
+// (TopologyDefects): the complete defect lists, the candidates' stars with
+// their components, and per component its edge-only flags.
 #include <algorithm>
 
 #include "brep_check_internal.hpp"
@@ -204,11 +208,11 @@ bool is_pinched(const TriangleMesh& mesh, const std::uint32_t* star, std::uint32
 
 /// Per edge: valence and orientation; the components (faces joined through
 /// edges, ordered by their smallest face) with their edge counts and
-/// flags; the boundary loops. Returns each face's component (kNone for an
+/// flags; the boundary loops; all non-manifold edges into *defects when given. Returns each face's component (kNone for an
 /// unusable face). The edge arrays and union-finds live only here, so they
 /// are freed before the corners are grouped by vertex.
 std::vector<std::uint32_t> edge_pass(const TriangleMesh& mesh, const std::vector<std::uint8_t>& flags,
-                                     unsigned threads, MeshReport& rep) {
+                                     unsigned threads, MeshReport& rep, TopologyDefects* defects) {
     const std::uint32_t nv = static_cast<std::uint32_t>(mesh.vertices.size());
     const std::uint32_t nf = static_cast<std::uint32_t>(mesh.triangles.size());
     std::vector<std::uint32_t> comp_of_face(nf, kNone);
@@ -244,6 +248,7 @@ std::vector<std::uint32_t> edge_pass(const TriangleMesh& mesh, const std::vector
                 fl |= kNonmanifold;
                 ++rep.nonmanifold_edges;
                 keep(rep.first_nonmanifold_edges, {std::min(v0, v1), std::max(v0, v1)});
+                if (defects) defects->nonmanifold_edges.push_back({std::min(v0, v1), std::max(v0, v1)});
             }
             if (valence >= 2 && 2 * forward != valence) {
                 fl |= kInconsistent;
@@ -294,10 +299,40 @@ std::vector<std::uint32_t> edge_pass(const TriangleMesh& mesh, const std::vector
     return comp_of_face;
 }
 
+/// The repair's candidates (pinched vertices and endpoints of non-manifold
+/// edges, from defects' full lists) with their corners and the corners'
+/// components, copied out of the grouping of all corners by vertex.
+void candidate_stars(const std::vector<std::uint32_t>& star_begin, const std::vector<std::uint32_t>& star,
+                     const std::vector<std::uint32_t>& comp_of_face, TopologyDefects& defects) {
+    VertexStars& c = defects.candidates;
+    c.vertices = defects.pinched;
+    for (const auto& e : defects.nonmanifold_edges) {
+        c.vertices.push_back(e[0]);
+        c.vertices.push_back(e[1]);
+    }
+    std::sort(c.vertices.begin(), c.vertices.end());
+    c.vertices.erase(std::unique(c.vertices.begin(), c.vertices.end()), c.vertices.end());
+    c.begin.assign(1, 0);
+    c.corners.clear();
+    defects.candidate_component.clear();
+    for (std::uint32_t v : c.vertices) {
+        for (std::uint32_t k = star_begin[v]; k < star_begin[v + 1]; ++k) {
+            c.corners.push_back(star[k]);
+            defects.candidate_component.push_back(comp_of_face[star[k] / 3]);
+        }
+        c.begin.push_back(static_cast<std::uint32_t>(c.corners.size()));
+    }
+}
+
 }  // namespace
 
 MeshReport check_topology(const TriangleMesh& mesh, unsigned threads) {
+    return check_topology(mesh, threads, nullptr);
+}
+
+MeshReport check_topology(const TriangleMesh& mesh, unsigned threads, TopologyDefects* defects) {
     MeshReport rep;
+    if (defects) *defects = TopologyDefects{};
     threads = std::max(1u, threads);
     const std::uint32_t nv = static_cast<std::uint32_t>(mesh.vertices.size());
     const std::uint32_t nf = static_cast<std::uint32_t>(mesh.triangles.size());
@@ -323,7 +358,15 @@ MeshReport check_topology(const TriangleMesh& mesh, unsigned threads) {
         rep.unused_vertices = static_cast<std::uint32_t>(std::count(used.begin(), used.end(), 0));
     }
 
-    const std::vector<std::uint32_t> comp_of_face = edge_pass(mesh, flags, threads, rep);
+    const std::vector<std::uint32_t> comp_of_face = edge_pass(mesh, flags, threads, rep, defects);
+    if (defects) {  // the components' edge flags, before the vertices count
+        defects->edge_manifold.clear();
+        defects->parity_consistent.clear();
+        for (const ComponentInfo& c : rep.components) {
+            defects->edge_manifold.push_back(c.manifold);
+            defects->parity_consistent.push_back(c.orientable);
+        }
+    }
 
     const Point3 apex = volume_apex(mesh);
     for (std::uint32_t f = 0; f < nf; ++f) {
@@ -344,7 +387,7 @@ MeshReport check_topology(const TriangleMesh& mesh, unsigned threads) {
     std::vector<std::uint8_t> vertex_pinched(nv, 0);
     {
         const std::size_t parts = std::max<std::size_t>(1, std::min<std::size_t>(threads, nv));
-        std::vector<std::vector<std::uint32_t>> first(parts);
+        std::vector<std::vector<std::uint32_t>> first(parts), all(defects ? parts : 0);
         std::vector<std::uint32_t> count(parts, 0);
         run_ranges(parts, static_cast<unsigned>(parts), [&](std::size_t plo, std::size_t phi) {
             std::vector<std::pair<std::uint32_t, std::uint32_t>> near;
@@ -357,11 +400,13 @@ MeshReport check_topology(const TriangleMesh& mesh, unsigned threads) {
                     vertex_pinched[v] = 1;
                     ++count[p];
                     keep(first[p], static_cast<std::uint32_t>(v));
+                    if (defects) all[p].push_back(static_cast<std::uint32_t>(v));
                 }
         });
         for (std::size_t p = 0; p < parts; ++p) {
             rep.pinched_vertices += count[p];
             for (std::uint32_t v : first[p]) keep(rep.first_pinched, v);
+            if (defects) defects->pinched.insert(defects->pinched.end(), all[p].begin(), all[p].end());
         }
     }
 
@@ -371,7 +416,7 @@ MeshReport check_topology(const TriangleMesh& mesh, unsigned threads) {
         const std::size_t nc = rep.components.size();
         const std::size_t parts = std::max<std::size_t>(1, std::min<std::size_t>(threads, nv));
         std::vector<std::vector<std::uint32_t>> vertices(parts, std::vector<std::uint32_t>(nc, 0));
-        std::vector<std::vector<std::uint8_t>> pinched(parts, std::vector<std::uint8_t>(nc, 0));
+        std::vector<std::vector<std::uint32_t>> pinched(parts, std::vector<std::uint32_t>(nc, 0));
         run_ranges(parts, static_cast<unsigned>(parts), [&](std::size_t plo, std::size_t phi) {
             std::vector<std::uint32_t> scratch;
             for (std::size_t p = plo; p < phi; ++p)
@@ -383,14 +428,16 @@ MeshReport check_topology(const TriangleMesh& mesh, unsigned threads) {
                     scratch.erase(std::unique(scratch.begin(), scratch.end()), scratch.end());
                     for (std::uint32_t c : scratch) {
                         ++vertices[p][c];
-                        if (vertex_pinched[v]) pinched[p][c] = 1;
+                        if (vertex_pinched[v]) ++pinched[p][c];
                     }
                 }
         });
+        if (defects) defects->pinched_touching.assign(nc, 0);
         for (std::size_t p = 0; p < parts; ++p)
             for (std::size_t c = 0; c < nc; ++c) {
                 rep.components[c].vertices += vertices[p][c];
                 if (pinched[p][c]) rep.components[c].manifold = false;
+                if (defects) defects->pinched_touching[c] += pinched[p][c];
             }
     }
     for (ComponentInfo& c : rep.components) {
@@ -399,6 +446,7 @@ MeshReport check_topology(const TriangleMesh& mesh, unsigned threads) {
         if (!c.manifold) c.orientable = false;  // undefined across non-manifold edges
         if (c.closed && c.manifold && c.orientable) c.genus = static_cast<int>((2 - c.euler) / 2);
     }
+    if (defects) candidate_stars(star_begin, star, comp_of_face, *defects);
 
     return rep;
 }

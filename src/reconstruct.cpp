@@ -288,7 +288,7 @@ Result<Reconstruction> reconstruct(Stack stack, const ReconstructOptions& option
     // Check, with the pinch repair folded in. repair_pinches changes nothing
     // exactly when the topology check finds no non-manifold edge and no
     // pinched vertex (both join corners through the two-face edges), so the
-    // check runs first and the repair (on a copy, then the check again) only
+    // check runs first and the repair (planned on the defects' stars) only
     // when needed. The self-intersection test does not depend on the repair
     // (it moves no point and keeps the triangles' order; shared corners are
     // equal coordinates), so it runs on the unrepaired mesh. With threads
@@ -301,16 +301,21 @@ Result<Reconstruction> reconstruct(Stack stack, const ReconstructOptions& option
     // so the topology's arrays reuse the heap it freed. Each writes only
     // its own result: the same report for any thread count.
     t0 = Clock::now();
-    TriangleMesh repaired;
-    bool was_repaired = false;
+    detail::PinchPlan pinch;
+    bool was_repaired = false, recheck = false;
     auto check_and_repair = [&](unsigned topology_threads) {
-        report.mesh = detail::check_topology(mesh, topology_threads);
+        // The repair is planned on the stars of the check's defects and
+        // carried out after the self-intersection test (which reads the
+        // mesh); the check's report is updated to the repaired mesh's
+        // where that is exact, else the repaired mesh is checked again.
+        detail::TopologyDefects defects;
+        report.mesh = detail::check_topology(mesh, topology_threads, &defects);
         if (!options.repair_pinches ||
             (report.mesh.nonmanifold_edges == 0 && report.mesh.pinched_vertices == 0))
             return;
-        repaired = mesh;
-        report.pinch_repairs = repair_pinches(repaired);
-        report.mesh = detail::check_topology(repaired, topology_threads);
+        pinch = detail::plan_pinch_repair(mesh, defects.candidates);
+        report.pinch_repairs = pinch.report;
+        recheck = !detail::update_report_after_repair(report.mesh, defects, pinch);
         was_repaired = true;
     };
     SelfIntersectionReport si;
@@ -324,8 +329,9 @@ Result<Reconstruction> reconstruct(Stack stack, const ReconstructOptions& option
         if (options.self_intersections) si = detail::find_self_intersections(mesh, threads);
         check_and_repair(threads);
     }
+    if (was_repaired) detail::apply_pinch_repair(mesh, pinch);
+    if (recheck) report.mesh = detail::check_topology(mesh, threads);
     if (options.self_intersections) report.mesh.self_intersections = std::move(si);
-    if (was_repaired) mesh = std::move(repaired);
     report.seconds_check = since(t0);
     return result;
 }
