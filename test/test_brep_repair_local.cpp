@@ -247,6 +247,32 @@ TEST_CASE("local repair: same as the whole-mesh repair on the shapes of test_bre
     compare(flat, seen);
     CHECK(seen.edges_split >= 3);
     CHECK(seen.edges_unpaired >= 2);
+
+    // Pinches next to each other, and three fans at one vertex, on
+    // two-face edges only: the report is updated, not checked again.
+    TriangleMesh two = octahedron();
+    TriangleMesh other = octahedron();
+    for (Point3& q : other.vertices) q = {q.x + 3, q.y, q.z};
+    append(two, other);
+    identify(two, 0, 6);  // +x of the first onto +x of the second
+    identify(two, 2, 7);  // +y (next to +x) onto -x (opposite +x)
+    seen = Seen{};
+    compare(two, seen);
+    CHECK(seen.derived == 1);
+    TriangleMesh three = tetrahedron();
+    append(three, tetrahedron({2, 0, 0}));
+    append(three, tetrahedron({0, 2, 0}));
+    identify(three, 0, 4);
+    identify(three, 0, 8);
+    seen = Seen{};
+    compare(three, seen);
+    CHECK(seen.derived == 1);
+    CHECK(seen.many_fans == 1);
+    TriangleMesh self = torus(8, 4);  // a pinch inside one component: two far vertices of a torus
+    identify(self, 0, 4 * 4 + 2);
+    seen = Seen{};
+    compare(self, seen);
+    CHECK(seen.derived == 1);
 }
 
 TEST_CASE("local repair: same as the whole-mesh repair on random voxel sets") {
