@@ -181,6 +181,14 @@ struct VertexStars {
 /// Applies a plan made on this mesh: appends the copies, rewrites the corners.
 void apply_pinch_repair(TriangleMesh& mesh, const PinchPlan& plan);
 
+/// The mesh's vertices followed by the plan's copies, as a new array: the
+/// one large allocation of a repair (the vertex array is full), which can
+/// be made while others still read the mesh.
+[[nodiscard]] std::vector<Point3> vertices_after_repair(const TriangleMesh& mesh, const PinchPlan& plan);
+
+/// apply_pinch_repair with the vertices already made by vertices_after_repair.
+void apply_pinch_repair(TriangleMesh& mesh, const PinchPlan& plan, std::vector<Point3>&& vertices);
+
 /// find_self_intersections (brep.hpp) on up to `threads` threads: the same
 /// report, field for field, for any thread count (brep_intersect.cpp).
 [[nodiscard]] SelfIntersectionReport find_self_intersections(const TriangleMesh& mesh,

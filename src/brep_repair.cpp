@@ -227,13 +227,23 @@ PinchPlan plan_pinch_repair(const TriangleMesh& mesh, const VertexStars& stars) 
     return plan;
 }
 
-void apply_pinch_repair(TriangleMesh& mesh, const PinchPlan& plan) {
-    mesh.vertices.reserve(mesh.vertices.size() + plan.copied.size());
-    for (std::uint32_t v : plan.copied) {
-        const Point3 copy = mesh.vertices[v];
-        mesh.vertices.push_back(copy);
-    }
+std::vector<Point3> vertices_after_repair(const TriangleMesh& mesh, const PinchPlan& plan) {
+    std::vector<Point3> out;
+    out.reserve(mesh.vertices.size() + plan.copied.size());
+    out.insert(out.end(), mesh.vertices.begin(), mesh.vertices.end());
+    for (std::uint32_t v : plan.copied) out.push_back(mesh.vertices[v]);
+    return out;
+}
+
+void apply_pinch_repair(TriangleMesh& mesh, const PinchPlan& plan, std::vector<Point3>&& vertices) {
+    assert(vertices.size() == mesh.vertices.size() + plan.copied.size());
+    mesh.vertices = std::move(vertices);
     for (const auto& [corner, id] : plan.rewrites) mesh.triangles[corner / 3][corner % 3] = id;
+}
+
+void apply_pinch_repair(TriangleMesh& mesh, const PinchPlan& plan) {
+    if (plan.copied.empty()) return;
+    apply_pinch_repair(mesh, plan, vertices_after_repair(mesh, plan));
 }
 
 bool update_report_after_repair(MeshReport& rep, const TopologyDefects& defects, const PinchPlan& plan) {

@@ -302,12 +302,14 @@ Result<Reconstruction> reconstruct(Stack stack, const ReconstructOptions& option
     // its own result: the same report for any thread count.
     t0 = Clock::now();
     detail::PinchPlan pinch;
+    std::vector<Point3> repaired_vertices;
     bool was_repaired = false, recheck = false;
     auto check_and_repair = [&](unsigned topology_threads) {
-        // The repair is planned on the stars of the check's defects and
-        // carried out after the self-intersection test (which reads the
-        // mesh); the check's report is updated to the repaired mesh's
-        // where that is exact, else the repaired mesh is checked again.
+        // The repair is planned on the stars of the check's defects, its
+        // vertex array made here and the mesh changed after the
+        // self-intersection test (which reads it); the check's report is
+        // updated to the repaired mesh's where that is exact, else the
+        // repaired mesh is checked again.
         detail::TopologyDefects defects;
         report.mesh = detail::check_topology(mesh, topology_threads, &defects);
         if (!options.repair_pinches ||
@@ -316,6 +318,8 @@ Result<Reconstruction> reconstruct(Stack stack, const ReconstructOptions& option
         pinch = detail::plan_pinch_repair(mesh, defects.candidates);
         report.pinch_repairs = pinch.report;
         recheck = !detail::update_report_after_repair(report.mesh, defects, pinch);
+        if (pinch.copied.empty()) return;  // no vertex splits: nothing changes
+        repaired_vertices = detail::vertices_after_repair(mesh, pinch);
         was_repaired = true;
     };
     SelfIntersectionReport si;
@@ -329,7 +333,7 @@ Result<Reconstruction> reconstruct(Stack stack, const ReconstructOptions& option
         if (options.self_intersections) si = detail::find_self_intersections(mesh, threads);
         check_and_repair(threads);
     }
-    if (was_repaired) detail::apply_pinch_repair(mesh, pinch);
+    if (was_repaired) detail::apply_pinch_repair(mesh, pinch, std::move(repaired_vertices));
     if (recheck) report.mesh = detail::check_topology(mesh, threads);
     if (options.self_intersections) report.mesh.self_intersections = std::move(si);
     report.seconds_check = since(t0);

@@ -224,8 +224,11 @@ struct RepairReport {
 /// face is paired with its neighbour that bounds the same solid wedge given
 /// the faces' orientations; then every vertex whose faces form k > 1 fans
 /// (through paired or two-face edges) becomes k vertices at the same point.
-/// New vertices are appended in a deterministic order; triangles keep their
-/// order and orientation.
+/// New vertices are appended in a deterministic order (by vertex, then by
+/// each fan's smallest corner 3f + i); triangles keep their order and
+/// orientation. Each vertex is decided from its own star (every face around
+/// an edge at v has v), so no whole-mesh structure is built: memory is the
+/// corners grouped by vertex, 4 bytes per corner and per vertex.
 [[nodiscard]] RepairReport repair_pinches(TriangleMesh& mesh);
 
 /// The repair counts as one JSON object (deterministic).
