@@ -33,9 +33,23 @@
 // (transitively), plus what close_classes needs so that each slab's part
 // is a region of the forests, become one call in each slab; both slabs are
 // rebuilt (rebuild_slab, with the in-slab fallback) and the plane tested
-// again, until nothing crosses or no call can be united any more. At worst
-// both slabs become direct BG at that plane, which has no such contact.
+// again, until nothing crosses or no call can be united any more.
 // Planes without a contact (almost all) keep both slabs' output as built.
+//
+// When a round can unite nothing (each side holds the touched contours in
+// one call already) and the contact remains, uniting the touching calls
+// cannot help: both slabs see one subset and triangulate it alike, yet
+// touch. E.g. femur N = 350, plane 29: the solid call of each slab
+// processes a hole of the far slice along its parent (rule (iii)), the
+// two holes lie at the same place, and both tubes close with a ridge on
+// the same interior edge of DT({outer contour}) of slice 29: four lateral
+// faces, two voids touching along the edge, which the pinch repair (it
+// pairs faces across the solid wedges) cannot split. Then every call of
+// either slab with contours on the plane is united once (direct BG at
+// that plane: one subset of all slice-p contours, another triangulation,
+// other ridges) and the plane tested again; what still touches after that
+// is left to the final check (direct BG itself can touch this way:
+// femur N = 300 with --method bg has one such edge).
 //
 // A rebuilt slab below can touch its lower plane differently than before;
 // that plane was settled already and is not tested again (stream order:
@@ -308,6 +322,22 @@ void grow_classes(const PlaneSlices& ps, const SlabBuild& below, const SlabBuild
     }
 }
 
+/// Unites every call of either slab that has contours on slice mid (the
+/// upper side of below's, the lower side of above's) into one class.
+void unite_plane_calls(const SlabBuild& below, const SlabBuild& above,
+                       std::vector<std::uint32_t>& parent) {
+    const std::uint32_t nb = static_cast<std::uint32_t>(below.calls.size());
+    std::uint32_t first = kNone;
+    auto join = [&](std::uint32_t c) {
+        if (first == kNone) first = c;
+        else (void)unite_calls(parent, first, c);
+    };
+    for (std::uint32_t c = 0; c < nb; ++c)
+        if (!below.calls[c].upper.empty()) join(c);
+    for (std::uint32_t c = 0; c < above.calls.size(); ++c)
+        if (!above.calls[c].lower.empty()) join(nb + c);
+}
+
 /// The classes of `parent` restricted to one side, as a union-find over
 /// that side's calls; whether any class has two or more of them.
 bool side_classes(std::vector<std::uint32_t>& parent, std::uint32_t base, std::uint32_t n,
@@ -393,12 +423,14 @@ bool settle_plane(const PreparedSlice* lo, const PreparedSlice* mid, const Prepa
     below_report.contact_edges = found.stuck_edges;
     const PlaneSlices ps{{lo, mid, hi}};
     bool above_rebuilt = false;
+    bool whole_plane = false;  // unite every call at the plane (see below)
     while (!found.joins.empty()) {
         const std::uint32_t nb = static_cast<std::uint32_t>(below.calls.size());
         const std::uint32_t total = nb + static_cast<std::uint32_t>(above.calls.size());
         std::vector<std::uint32_t> parent(total);
         for (std::uint32_t c = 0; c < total; ++c) parent[c] = c;
         for (const auto& [a, b] : found.joins) (void)unite_calls(parent, a, b);
+        if (whole_plane) unite_plane_calls(below, above, parent);
         grow_classes(ps, below, above, parent);
         std::vector<std::uint32_t> local;
         bool changed = false;
@@ -410,8 +442,16 @@ bool settle_plane(const PreparedSlice* lo, const PreparedSlice* mid, const Prepa
             above_rebuilt |= rebuilt;
         }
         // Nothing left to unite: both slabs hold the touched contours in one
-        // call each; what still crosses is left to the final check.
-        if (!changed) break;
+        // call each and still touch (e.g. two hole tubes closing onto one
+        // edge of the same subset triangulation from both sides). Then every
+        // call at the plane is united once: both slabs become direct BG
+        // there, whose subset triangulation is another one. What still
+        // touches after that is left to the final check.
+        if (!changed) {
+            if (whole_plane) break;
+            whole_plane = true;
+            continue;
+        }
         found = find_plane_contacts(lo, mid, hi, options, below, above);
     }
     return above_rebuilt;

@@ -109,7 +109,9 @@ struct PlaneContacts {
 /// only (direct BG sees whole slices on both sides). A round that finds a
 /// contact unites at least two calls, so there are at most C + 1 rounds
 /// for C calls of the two slabs (1 or 2 on the femur), each rebuilding the
-/// two slabs (as the in-slab fallback does) and testing again. Returns
+/// two slabs (as the in-slab fallback does) and testing again; a contact
+/// that uniting the touching calls cannot change makes one more round
+/// with every call at the plane united (direct BG there). Returns
 /// whether slab `above` was rebuilt (the next plane's test is then stale).
 [[nodiscard]] bool settle_plane(const PreparedSlice* lo, const PreparedSlice* mid,
                                 const PreparedSlice* hi, const ReconstructOptions& options,

@@ -13,6 +13,17 @@
 //     (before settle_plane) 50 self-intersecting pairs. The crossing
 //     triangles of both slabs, as built, are the report's contact_pairs;
 //     the result is a valid solid, the same for 1, 2 and 3 threads;
+//   * two hole tubes closing onto one edge from both sides: slice 1 has a
+//     large hole B (tiled by rule (ii) from both sides), slices 0 and 2 a
+//     small hole A at the same place half over B's edge, processed along
+//     its parent by rule (iii) in both slabs. Both slabs split slice 1
+//     into {outer}, {B}; both tubes of A close with a ridge on the same
+//     edge of the outer contour's triangulation, so that edge has four
+//     lateral faces (two voids touching along it), which the pinch repair
+//     cannot split and uniting the touching calls cannot change (they are
+//     one call on each side already). On 7271c0a: one non-manifold edge;
+//     now every call at the plane is united (direct BG there): a valid
+//     solid, the same for 1, 2 and 3 threads;
 //   * a stack without any contact keeps every call as the mapping made it.
 #include <doctest/doctest.h>
 
@@ -49,6 +60,33 @@ Stack contact_stack() {
         st.slices.push_back(std::move(sl));
     }
     return st;
+}
+
+/// The stack of the second case of the file comment: the unit square
+/// (half-size 1) on three slices, slices 0 and 2 with hole A (half-size
+/// 0.05 about (0.3, 0.1)), slice 1 with hole B (half-size 0.2 about (0.1,
+/// 0.1)); A lies half over B (overlap 0.005 = 0.5 of A, 0.03 of B).
+Stack touching_tubes_stack() {
+    Stack st;
+    for (int s = 0; s < 3; ++s) {
+        Slice sl;
+        sl.z = 0.3 * s;
+        sl.contours.push_back(square(0.0, 0.0, 1.0, false));
+        if (s == 1) sl.contours.push_back(square(0.1, 0.1, 0.2, true));
+        else sl.contours.push_back(square(0.3, 0.1, 0.05, true));
+        st.slices.push_back(std::move(sl));
+    }
+    return st;
+}
+
+/// Whether two meshes have the same vertices and triangles, bit for bit.
+bool same_mesh(const TriangleMesh& a, const TriangleMesh& b) {
+    if (a.triangles != b.triangles || a.vertices.size() != b.vertices.size()) return false;
+    for (std::size_t v = 0; v < a.vertices.size(); ++v)
+        if (a.vertices[v].x != b.vertices[v].x || a.vertices[v].y != b.vertices[v].y ||
+            a.vertices[v].z != b.vertices[v].z)
+            return false;
+    return true;
 }
 
 /// The screening rule of the hole group of one slab (the only one with
@@ -111,6 +149,39 @@ TEST_CASE("planes: the settled contact gives the same bytes for 1, 2 and 3 threa
             CHECK(meshes[k].vertices[v].z == meshes[0].vertices[v].z);
         }
     }
+}
+
+TEST_CASE("planes: two hole tubes closing onto one edge from both sides are settled") {
+    std::vector<TriangleMesh> meshes;
+    for (unsigned t : {1u, 2u, 3u}) {
+        ReconstructOptions o;
+        o.threads = t;
+        const Result<Reconstruction> r = reconstruct(touching_tubes_stack(), o);
+        REQUIRE_MESSAGE(r.ok(), r.error.to_string());
+        const ReconstructReport& rep = r.value.report;
+        REQUIRE(rep.slabs.size() == 4);
+        // The mapping as designed: A along its parent by (iii) in both
+        // slabs, B tiled by (ii) from both sides.
+        CHECK(hole_rule(rep.slabs[1], true) == ScreenRule::OneHandle);
+        CHECK(hole_rule(rep.slabs[1], false) == ScreenRule::TileHole);
+        CHECK(hole_rule(rep.slabs[2], true) == ScreenRule::TileHole);
+        CHECK(hole_rule(rep.slabs[2], false) == ScreenRule::OneHandle);
+        // As built, the slabs at plane 1 split slice 1 alike, so nothing
+        // crossed; they shared an edge the pinch repair cannot split.
+        CHECK(rep.slabs[1].contact_pairs == 0);
+        CHECK(rep.slabs[1].contact_edges == 1);
+        // Settled: both slabs hold slice 1's outer contour and B in one call.
+        REQUIRE(rep.slabs[1].merges.size() == 1);
+        CHECK(rep.slabs[1].merges[0].upper == std::vector<std::uint32_t>{0, 1});
+        REQUIRE(rep.slabs[2].merges.size() == 1);
+        CHECK(rep.slabs[2].merges[0].lower == std::vector<std::uint32_t>{0, 1});
+        CHECK(rep.mesh.nonmanifold_edges == 0);
+        CHECK(rep.mesh.self_intersections.intersecting_pairs == 0);
+        CHECK(rep.mesh.is_valid_solid());
+        meshes.push_back(r.value.mesh);
+    }
+    CHECK(same_mesh(meshes[1], meshes[0]));
+    CHECK(same_mesh(meshes[2], meshes[0]));
 }
 
 TEST_CASE("planes: without a contact every call stays as the mapping made it") {
