@@ -91,6 +91,14 @@ Error prepare_slice(Slice& slice, int index, const ReconstructOptions& options,
 /// more per chunk means fewer barriers (idle threads) but more memory.
 constexpr std::size_t kChunkPerThread = 6;
 
+/// How many settled slice planes below the one being settled may be
+/// settled again when a rebuild changed their slab above (a cascade goes
+/// one plane further down only when the rebuild there changed the slab's
+/// lower plane too; femur N = 20 .. 500: at most 1 level). A fixed depth,
+/// so that the result does not depend on the chunking; the stream keeps
+/// that many more slabs per call and slices alive.
+constexpr std::size_t kResettleDepth = 4;
+
 /// Frees what a slice's two slabs needed, keeping only its subdivided
 /// points for the assembly; the input contours go too (polygons hold copies
 /// and nothing downstream reads them).
@@ -164,6 +172,39 @@ Result<Reconstruction> reconstruct(Stack stack, const ReconstructOptions& option
     // (the virtual empty slices of the end slabs).
     auto slice_at = [&](std::size_t i) { return i < n ? &slices[i] : nullptr; };
     auto below = [&](std::size_t i) { return i > 0 ? &slices[i - 1] : nullptr; };
+    std::size_t next_flat = 0;  // slabs below it are flattened into slab_tris
+    std::size_t next_drop = 0;  // slices below it are dropped (or never prepared: an error)
+    // The test of plane p on its two slabs as they are now.
+    auto test_plane = [&](std::size_t p) {
+        return detail::find_plane_contacts(below(p), &slices[p], slice_at(p + 1), options,
+                                           slab_calls[p], slab_calls[p + 1]);
+    };
+    // Settles plane p (first test `found`, recorded in the report), then,
+    // lowest first, every plane q in [p - kResettleDepth, p] whose slabs a
+    // rebuild since changed in it (slab q + 1 rebuilt by plane q + 1 in its
+    // lower plane, slab q by plane q - 1), until none is left: each
+    // settling that rebuilds unites calls, so this ends. Returns whether
+    // slab p + 1 was rebuilt (plane p + 1's test is then stale).
+    auto settle_down = [&](std::size_t p, detail::PlaneContacts found) {
+        report.slabs[p].contact_pairs = found.crossing_pairs;
+        report.slabs[p].contact_edges = found.stuck_edges;
+        const std::size_t lowest = p - std::min(p, kResettleDepth);
+        std::vector<std::uint8_t> again(p + 1 - lowest, 0);  // plane lowest + j to settle again
+        bool above_rebuilt = false;
+        for (std::size_t q = p;;) {
+            const detail::PlaneSettled r = detail::settle_plane(
+                below(q), &slices[q], slice_at(q + 1), options, std::move(found),
+                report.slabs[q], slab_calls[q], report.slabs[q + 1], slab_calls[q + 1]);
+            if (q == p) above_rebuilt |= r.above_rebuilt;
+            else if (r.above_rebuilt) again[q + 1 - lowest] = 1;
+            if (r.below_lower_changed && q > lowest) again[q - 1 - lowest] = 1;
+            const auto next = std::find(again.begin(), again.end(), std::uint8_t{1});
+            if (next == again.end()) return above_rebuilt;
+            *next = 0;
+            q = lowest + static_cast<std::size_t>(next - again.begin());
+            found = test_plane(q);
+        }
+    };
     for (std::size_t step = 0; step <= chunks; ++step) {
         const std::size_t pa = std::min(n, step * chunk), pb = std::min(n, pa + chunk);
         const std::size_t sa = step == 0 ? 0 : std::min(n, (step - 1) * chunk);
@@ -200,44 +241,43 @@ Result<Reconstruction> reconstruct(Stack stack, const ReconstructOptions& option
         }
         // Plane p (slice p) joins slab p (below) and slab p + 1 (above): once
         // both are done, their contacts in the plane are settled, in plane
-        // order (a plane may rebuild both its slabs); then slab p is final.
-        // The ready planes are first tested on the threads (the test reads
-        // only its two slabs); a plane whose slab below was just rebuilt by
-        // the plane under it is tested again when its turn comes. Same
-        // result as testing each plane in turn, hence for any chunking and
-        // thread count.
+        // order (a plane may rebuild both its slabs). The ready planes are
+        // first tested on the threads (the test reads only its two slabs);
+        // a plane whose slab below was just rebuilt by the plane under it
+        // is tested again when its turn comes, and the settled planes down
+        // to p - kResettleDepth whose slab above a rebuild changed are
+        // tested and settled again (settle_down). Same result as testing
+        // each plane in turn, hence for any chunking and thread count.
         if (!slab_failed && next_plane < n && next_plane + 1 < sb) {
             const std::size_t p0 = next_plane, p1 = std::min(n, sb - 1);
             std::vector<detail::PlaneContacts> found(p1 - p0);
             detail::parallel_for(p1 - p0, threads, [&](std::size_t t) {
-                const std::size_t p = p0 + t;
-                found[t] = detail::find_plane_contacts(below(p), &slices[p], slice_at(p + 1),
-                                                       options, slab_calls[p], slab_calls[p + 1]);
+                found[t] = test_plane(p0 + t);
             });
             bool stale = false;  // slab next_plane changed since its plane was tested
             for (; next_plane < p1; ++next_plane) {
                 const std::size_t p = next_plane;
-                if (stale)
-                    found[p - p0] = detail::find_plane_contacts(
-                        below(p), &slices[p], slice_at(p + 1), options, slab_calls[p],
-                        slab_calls[p + 1]);
-                stale = detail::settle_plane(below(p), &slices[p], slice_at(p + 1), options,
-                                             std::move(found[p - p0]), report.slabs[p],
-                                             slab_calls[p], report.slabs[p + 1],
-                                             slab_calls[p + 1]);
-                detail::flatten(slab_calls[p], slab_tris[p]);
+                if (stale) found[p - p0] = test_plane(p);
+                stale = settle_down(p, std::move(found[p - p0]));
+                // No later plane's settling reaches slab p - kResettleDepth.
+                for (; next_flat + kResettleDepth <= p; ++next_flat)
+                    detail::flatten(slab_calls[next_flat], slab_tris[next_flat]);
             }
         }
-        if (next_plane == n && sb == n + 1) detail::flatten(slab_calls[n], slab_tris[n]);
+        if (next_plane == n && sb == n + 1)
+            for (; next_flat <= n; ++next_flat) detail::flatten(slab_calls[next_flat], slab_tris[next_flat]);
         // Slabs up to sb - 1 are done and planes below next_plane settled:
-        // slice i is needed by slabs i, i + 1 and planes i - 1 .. i + 1, so
-        // slices below min(sb, next_plane) - 1 are not needed again (below
-        // sb - 1 once every plane is settled), nor any once a slab failed.
-        const std::size_t settled = next_plane == n ? sb : std::min(sb, next_plane);
+        // slice i is needed by slabs i, i + 1 and planes i - 1 .. i + 1, and
+        // planes from next_plane - kResettleDepth on may be settled again,
+        // so slices below min(sb, next_plane - kResettleDepth) - 1 are not
+        // needed again (below sb - 1 once every plane is settled), nor any
+        // once a slab failed.
+        const std::size_t reach = next_plane - std::min(next_plane, kResettleDepth);
+        const std::size_t settled = next_plane == n ? sb : std::min(sb, reach);
         const std::size_t done = slab_failed ? pb : (settled == 0 ? 0 : settled - 1);
-        for (std::size_t i = sa < 2 ? 0 : sa - 2; i < std::min(done, n); ++i)
-            if (points[i].empty())
-                drop_slice(slices[i], stack.slices[i], points[i]);
+        for (; next_drop < std::min(done, n); ++next_drop)
+            if (points[next_drop].empty())
+                drop_slice(slices[next_drop], stack.slices[next_drop], points[next_drop]);
     }
     for (const Error& e : slab_errors)
         if (!e.ok()) {

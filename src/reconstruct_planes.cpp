@@ -200,23 +200,51 @@ std::vector<SharedEdge> unrepairable(const PlaneSlices& ps, const SlabBuild& bel
     return out;
 }
 
+/// The triangles of both slabs with at least two corners on slice mid, in
+/// global vertex ids, and the call of each (below's calls first, then
+/// above's at nb + c): the part of the two slabs in the plane, in the
+/// order plane_mesh takes them.
+void plane_triangles(const PlaneSlices& ps, const SlabBuild& below, const SlabBuild& above,
+                     std::vector<Tri>& tris, std::vector<std::uint32_t>& call_of) {
+    tris.clear();
+    call_of.clear();
+    const std::uint32_t first = ps.s[1]->mesh_offset;
+    const std::uint32_t n = static_cast<std::uint32_t>(ps.s[1]->conforming.sub.points.size());
+    const std::uint32_t nb = static_cast<std::uint32_t>(below.calls.size());
+    for (int side = 0; side < 2; ++side) {
+        const SlabBuild& b = side == 0 ? below : above;
+        for (std::uint32_t c = 0; c < b.calls.size(); ++c)
+            for (const Tri& t : b.calls[c].tris) {
+                int on_mid = 0;
+                for (std::uint32_t v : t) on_mid += v >= first && v - first < n;
+                if (on_mid < 2) continue;
+                tris.push_back(t);
+                call_of.push_back(side == 0 ? c : nb + c);
+            }
+    }
+}
+
 /// The in-plane edges with more than two faces from both slabs: e.g. a
 /// ridge of one slab on a cap or ridge edge of the other (the contact when
 /// both triangulations agree there), once pairs of opposite
 /// twin triangles (caps of one region from both sides, cancelled by the
-/// assembly) are left out. O(n + V) for the plane mesh's n triangles and V
-/// vertices (plus small sorts per vertex).
-std::vector<SharedEdge> shared_edges(const TriangleMesh& mesh, const std::vector<std::uint32_t>& call_of,
-                                     const std::vector<std::uint32_t>& global, std::uint32_t nb) {
-    // In-plane edges (both ends at one height), bucketed by their smaller
-    // endpoint (a counting sort), each bucket sorted by the other end.
-    const std::uint32_t n = static_cast<std::uint32_t>(mesh.triangles.size());
-    const std::size_t vertex_count = mesh.vertices.size();
+/// assembly) are left out. `tris` / `call_of` as plane_triangles makes
+/// them. O(n + V) for the n triangles and the V vertices of slice mid
+/// (plus small sorts per vertex).
+std::vector<SharedEdge> shared_edges(const PlaneSlices& ps, const std::vector<Tri>& tris,
+                                     const std::vector<std::uint32_t>& call_of, std::uint32_t nb) {
+    // In-plane edges (both ends on slice mid), bucketed by their smaller
+    // endpoint (a counting sort over mid's vertices), each bucket sorted by
+    // the other end.
+    const std::uint32_t n = static_cast<std::uint32_t>(tris.size());
+    const std::uint32_t first = ps.s[1]->mesh_offset;
+    const std::uint32_t vertex_count = static_cast<std::uint32_t>(ps.s[1]->conforming.sub.points.size());
+    auto on_mid = [&](std::uint32_t g) { return g >= first && g - first < vertex_count; };
     auto each_edge = [&](std::uint32_t t, auto&& f) {
-        const Tri& v = mesh.triangles[t];
+        const Tri& v = tris[t];
         for (int k = 0; k < 3; ++k) {
             const std::uint32_t a = v[k], b = v[(k + 1) % 3];
-            if (mesh.vertices[a].z == mesh.vertices[b].z) f(std::min(a, b), std::max(a, b));
+            if (on_mid(a) && on_mid(b)) f(std::min(a, b) - first, std::max(a, b) - first);
         }
     };
     std::vector<std::uint32_t> begin(vertex_count + 1, 0);
@@ -231,8 +259,8 @@ std::vector<SharedEdge> shared_edges(const TriangleMesh& mesh, const std::vector
     }
     // Whether u is t with the opposite orientation (same vertex ids).
     auto twins = [&](std::uint32_t t, std::uint32_t u) {
-        const Tri& a = mesh.triangles[t];
-        const Tri& b = mesh.triangles[u];
+        const Tri& a = tris[t];
+        const Tri& b = tris[u];
         for (int r = 0; r < 3; ++r)
             if (a[0] == b[r] && a[1] == b[(r + 2) % 3] && a[2] == b[(r + 1) % 3]) return true;
         return false;
@@ -257,8 +285,7 @@ std::vector<SharedEdge> shared_edges(const TriangleMesh& mesh, const std::vector
                         if (!gone[y] && (call_of[faces[x]] < nb) != (call_of[faces[y]] < nb) &&
                             twins(faces[x], faces[y]))
                             gone[x] = gone[y] = 1;
-                SharedEdge e{std::min(global[v], global[i->first]),
-                             std::max(global[v], global[i->first]), {}};
+                SharedEdge e{first + v, first + i->first, {}};
                 bool sides[2] = {false, false};
                 for (std::size_t x = 0; x < faces.size(); ++x)
                     if (!gone[x]) {
@@ -379,6 +406,33 @@ bool same_split(const SlabBuild& below, const SlabBuild& above) {
     return true;
 }
 
+/// What a test of the plane of slice lo reads of the slab above it: the
+/// slab's triangles with a corner on lo (the in-plane ones and the stars
+/// of in-plane edges), sorted, and the partition of lo's contours into its
+/// calls. Empty for a null (virtual) slice.
+struct LowerPart {
+    std::vector<Tri> tris;
+    std::vector<std::vector<std::uint32_t>> subsets;  ///< non-empty, sorted
+    bool operator!=(const LowerPart& o) const { return tris != o.tris || subsets != o.subsets; }
+};
+
+/// The LowerPart of `build`, a slab whose lower slice is lo.
+LowerPart lower_part(const SlabBuild& build, const PreparedSlice* lo) {
+    LowerPart out;
+    if (!lo) return out;
+    const std::uint32_t first = lo->mesh_offset;
+    const std::uint32_t n = static_cast<std::uint32_t>(lo->conforming.sub.points.size());
+    auto on_lo = [&](std::uint32_t v) { return v >= first && v - first < n; };
+    for (const SlabCall& c : build.calls) {
+        if (!c.lower.empty()) out.subsets.push_back(c.lower);
+        for (const Tri& t : c.tris)
+            if (std::any_of(t.begin(), t.end(), on_lo)) out.tris.push_back(t);
+    }
+    std::sort(out.tris.begin(), out.tris.end());
+    std::sort(out.subsets.begin(), out.subsets.end());
+    return out;
+}
+
 }  // namespace
 
 PlaneContacts find_plane_contacts(const PreparedSlice* lo, const PreparedSlice* mid,
@@ -387,42 +441,48 @@ PlaneContacts find_plane_contacts(const PreparedSlice* lo, const PreparedSlice* 
     PlaneContacts out;
     if (options.method != Method::ContourMapBG || !mid) return out;
     const PlaneSlices ps{{lo, mid, hi}};
-    std::vector<std::uint32_t> call_of, global;
-    std::vector<Box2> in_plane;
     const std::uint32_t nb = static_cast<std::uint32_t>(below.calls.size());
     const std::uint32_t total = nb + static_cast<std::uint32_t>(above.calls.size());
-    const TriangleMesh mesh = plane_mesh(ps, below, above, call_of, global, in_plane);
-    std::vector<std::uint8_t> side(total, 0);
-    for (std::uint32_t c = nb; c < total; ++c) side[c] = 1;
-    CrossingFilter filter;
-    filter.side = &side;
-    filter.skip_flat_pairs = true;
-    filter.xy = &in_plane;
-    filter.in_plane = true;
-    filter.plane_z = mid->slice->z;
     if (!same_split(below, above)) {
+        // The crossing test needs the plane's triangles as a mesh at the
+        // slices' heights; with the same split it is skipped (same_split).
+        std::vector<std::uint32_t> call_of, global;
+        std::vector<Box2> in_plane;
+        const TriangleMesh mesh = plane_mesh(ps, below, above, call_of, global, in_plane);
+        std::vector<std::uint8_t> side(total, 0);
+        for (std::uint32_t c = nb; c < total; ++c) side[c] = 1;
+        CrossingFilter filter;
+        filter.side = &side;
+        filter.skip_flat_pairs = true;
+        filter.xy = &in_plane;
+        filter.in_plane = true;
+        filter.plane_z = mid->slice->z;
         const CallCrossings cr = find_call_crossings(mesh, call_of, total, filter);
         out.joins = cr.calls;
         out.crossing_pairs = cr.crossing_pairs;
     }
     // Shared edges the pinch repair splits are left to it (no output
     // changes there); the others are contacts like crossings.
+    std::vector<Tri> tris;
+    std::vector<std::uint32_t> call_of;
+    plane_triangles(ps, below, above, tris, call_of);
     const std::vector<SharedEdge> stuck =
-        unrepairable(ps, below, above, shared_edges(mesh, call_of, global, nb));
+        unrepairable(ps, below, above, shared_edges(ps, tris, call_of, nb));
     out.stuck_edges = stuck.size();
     for (const SharedEdge& e : stuck)
         for (std::uint32_t c : e.calls) out.joins.emplace_back(e.calls[0], c);
     return out;
 }
 
-bool settle_plane(const PreparedSlice* lo, const PreparedSlice* mid, const PreparedSlice* hi,
-                  const ReconstructOptions& options, PlaneContacts found,
-                  SlabReport& below_report, SlabBuild& below, SlabReport& above_report,
-                  SlabBuild& above) {
-    below_report.contact_pairs = found.crossing_pairs;
-    below_report.contact_edges = found.stuck_edges;
+PlaneSettled settle_plane(const PreparedSlice* lo, const PreparedSlice* mid,
+                          const PreparedSlice* hi, const ReconstructOptions& options,
+                          PlaneContacts found, SlabReport& below_report, SlabBuild& below,
+                          SlabReport& above_report, SlabBuild& above) {
+    PlaneSettled out;
+    if (found.joins.empty()) return out;
     const PlaneSlices ps{{lo, mid, hi}};
-    bool above_rebuilt = false;
+    const LowerPart lower_before = lower_part(below, lo);
+    bool below_rebuilt = false;
     bool whole_plane = false;  // unite every call at the plane (see below)
     while (!found.joins.empty()) {
         const std::uint32_t nb = static_cast<std::uint32_t>(below.calls.size());
@@ -434,12 +494,15 @@ bool settle_plane(const PreparedSlice* lo, const PreparedSlice* mid, const Prepa
         grow_classes(ps, below, above, parent);
         std::vector<std::uint32_t> local;
         bool changed = false;
-        if (side_classes(parent, 0, nb, local))
-            changed |= rebuild_slab(lo, mid, options, local, below_report, below);
+        if (side_classes(parent, 0, nb, local)) {
+            const bool rebuilt = rebuild_slab(lo, mid, options, local, below_report, below);
+            changed |= rebuilt;
+            below_rebuilt |= rebuilt;
+        }
         if (side_classes(parent, nb, total - nb, local)) {
             const bool rebuilt = rebuild_slab(mid, hi, options, local, above_report, above);
             changed |= rebuilt;
-            above_rebuilt |= rebuilt;
+            out.above_rebuilt |= rebuilt;
         }
         // Nothing left to unite: both slabs hold the touched contours in one
         // call each and still touch (e.g. two hole tubes closing onto one
@@ -454,7 +517,8 @@ bool settle_plane(const PreparedSlice* lo, const PreparedSlice* mid, const Prepa
         }
         found = find_plane_contacts(lo, mid, hi, options, below, above);
     }
-    return above_rebuilt;
+    out.below_lower_changed = below_rebuilt && lower_part(below, lo) != lower_before;
+    return out;
 }
 
 }  // namespace cmbg::detail

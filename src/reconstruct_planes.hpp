@@ -101,22 +101,30 @@ struct PlaneContacts {
                                                 const ReconstructOptions& options,
                                                 const SlabBuild& below, const SlabBuild& above);
 
+/// What settling one plane changed beyond it.
+struct PlaneSettled {
+    bool above_rebuilt = false;  ///< slab above rebuilt: its upper plane's test is stale
+    /// Slab below rebuilt with other triangles in its lower plane (slice
+    /// lo): that plane, settled before, must be tested again.
+    bool below_lower_changed = false;
+};
+
 /// Settles the contacts at plane `mid` (slabs below and above as in
 /// find_plane_contacts); lo or hi may be null (virtual end slabs). `found`
-/// is find_plane_contacts' answer on the two slabs as they are now. Counts
-/// the crossing triangle pairs and unsplittable shared edges found as
-/// built in below_report.contact_pairs / contact_edges. Mapping method
+/// is find_plane_contacts' answer on the two slabs as they are now (the
+/// stream records a plane's first answer, on the slabs as built, in
+/// below_report.contact_pairs / contact_edges). Mapping method
 /// only (direct BG sees whole slices on both sides). A round that finds a
 /// contact unites at least two calls, so there are at most C + 1 rounds
 /// for C calls of the two slabs (1 or 2 on the femur), each rebuilding the
 /// two slabs (as the in-slab fallback does) and testing again; a contact
 /// that uniting the touching calls cannot change makes one more round
-/// with every call at the plane united (direct BG there). Returns
-/// whether slab `above` was rebuilt (the next plane's test is then stale).
-[[nodiscard]] bool settle_plane(const PreparedSlice* lo, const PreparedSlice* mid,
-                                const PreparedSlice* hi, const ReconstructOptions& options,
-                                PlaneContacts found, SlabReport& below_report, SlabBuild& below,
-                                SlabReport& above_report, SlabBuild& above);
+/// with every call at the plane united (direct BG there).
+[[nodiscard]] PlaneSettled settle_plane(const PreparedSlice* lo, const PreparedSlice* mid,
+                                        const PreparedSlice* hi, const ReconstructOptions& options,
+                                        PlaneContacts found, SlabReport& below_report,
+                                        SlabBuild& below, SlabReport& above_report,
+                                        SlabBuild& above);
 
 /// The slab's triangles in call order (run_slab's output order); empties build.
 void flatten(SlabBuild& build, std::vector<std::array<std::uint32_t, 3>>& out);

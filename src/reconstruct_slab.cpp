@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cassert>
 #include <chrono>
+#include <tuple>
 
 #include "cmbg/bg.hpp"
 #include "cmbg/clip.hpp"
@@ -337,18 +338,23 @@ bool settle_slab(const PreparedSlice* lo, const PreparedSlice* hi, std::vector<B
     return merged;
 }
 
+/// The fields of a slab's report that building its calls produces
+/// (surface_call's counters and check, the merges). recount sets exactly
+/// these anew; every other field (the slice, the mapping, what was found
+/// as built, the timing) is kept as it is, so a field added to SlabReport
+/// survives a rebuild unless it is listed here.
+auto built_fields(SlabReport& r) {
+    return std::tie(r.bg_calls, r.cap_calls, r.tetrahedra, r.lateral_triangles, r.cap_triangles,
+                    r.removed_outside, r.removed_non_solid, r.removed_no_t12, r.removed_pinch,
+                    r.bridges, r.merges, r.slab_check);
+}
+
 /// Rebuilds every call with the report's counters and the trace, as if the
 /// mapping had made them; the merges are listed from the calls' members.
 void recount(const PreparedSlice* lo, const PreparedSlice* hi, const ReconstructOptions& options,
              SlabScratch& scratch, SlabReport& report, SlabBuild& build) {
     SlabReport fresh;
-    fresh.lower = report.lower;
-    fresh.mapping = std::move(report.mapping);
-    fresh.crossing_pairs = report.crossing_pairs;
-    fresh.contact_pairs = report.contact_pairs;
-    fresh.contact_edges = report.contact_edges;
-    fresh.seconds = report.seconds;
-    report = std::move(fresh);
+    built_fields(report) = built_fields(fresh);
     SlabTrace* trace = options.trace ? &options.trace->slabs[report.lower + 1] : nullptr;
     if (trace) {
         trace->footprint.resize(build.trace_footprints);
