@@ -24,9 +24,17 @@
 //     one call on each side already). On 7271c0a: one non-manifold edge;
 //     now every call at the plane is united (direct BG there): a valid
 //     solid, the same for 1, 2 and 3 threads;
-//   * a stack without any contact keeps every call as the mapping made it.
+//   * a stack without any contact keeps every call as the mapping made it;
+//   * both contact stacks at huge and tiny coordinates: scaled by 2^60 and
+//     2^-60 (exact in binary floating point, and every predicate is
+//     scale-invariant) the triangles are the same as unscaled and the
+//     points the scaled ones; moved by 1e9 (the coordinates keep about 7
+//     digits of the unit square) valid solids, the same bytes at 1, 2 and
+//     3 threads.
 #include <doctest/doctest.h>
 
+#include <cmath>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -87,6 +95,17 @@ bool same_mesh(const TriangleMesh& a, const TriangleMesh& b) {
             a.vertices[v].z != b.vertices[v].z)
             return false;
     return true;
+}
+
+/// The stack with every point mapped by (x, y) -> (s x + d, s y + d) and
+/// every z by z -> s z + d.
+Stack transformed(Stack st, double s, double d) {
+    for (Slice& sl : st.slices) {
+        sl.z = s * sl.z + d;
+        for (Contour& c : sl.contours)
+            for (Point2& p : c.points) p = {s * p.x + d, s * p.y + d};
+    }
+    return st;
 }
 
 /// The screening rule of the hole group of one slab (the only one with
@@ -207,6 +226,58 @@ TEST_CASE("planes: without a contact every call stays as the mapping made it") {
     CHECK(r.value.report.mesh.is_valid_solid());
     REQUIRE(r.value.report.mesh.components.size() == 1);
     CHECK(r.value.report.mesh.components[0].genus == 1);
+}
+
+TEST_CASE("planes: the contact stacks at 2^60 and 2^-60 give the same triangles") {
+    const std::function<Stack()> stacks[] = {contact_stack, touching_tubes_stack};
+    for (const auto& make : stacks) {
+        ReconstructOptions o;
+        o.threads = 2;
+        const Result<Reconstruction> ref = reconstruct(make(), o);
+        REQUIRE(ref.ok());
+        REQUIRE(ref.value.report.mesh.is_valid_solid());
+        for (const int e : {60, -60}) {
+            CAPTURE(e);
+            const double s = std::ldexp(1.0, e);
+            const Result<Reconstruction> r = reconstruct(transformed(make(), s, 0.0), o);
+            REQUIRE_MESSAGE(r.ok(), r.error.to_string());
+            CHECK(r.value.report.mesh.is_valid_solid());
+            CHECK(r.value.mesh.triangles == ref.value.mesh.triangles);
+            REQUIRE(r.value.mesh.vertices.size() == ref.value.mesh.vertices.size());
+            bool scaled = true;
+            for (std::size_t v = 0; v < r.value.mesh.vertices.size(); ++v) {
+                const Point3 a = r.value.mesh.vertices[v], b = ref.value.mesh.vertices[v];
+                scaled = scaled && a.x == s * b.x && a.y == s * b.y && a.z == s * b.z;
+            }
+            CHECK(scaled);
+            // The plane settling did the same there.
+            for (std::size_t k = 0; k < r.value.report.slabs.size(); ++k) {
+                CHECK(r.value.report.slabs[k].contact_pairs == ref.value.report.slabs[k].contact_pairs);
+                CHECK(r.value.report.slabs[k].contact_edges == ref.value.report.slabs[k].contact_edges);
+                CHECK(r.value.report.slabs[k].merges.size() == ref.value.report.slabs[k].merges.size());
+            }
+        }
+    }
+}
+
+TEST_CASE("planes: the contact stacks moved by 1e9 are valid solids, the same for 1, 2, 3 threads") {
+    constexpr double kOffset = 1e9;
+    const std::function<Stack()> stacks[] = {contact_stack, touching_tubes_stack};
+    for (const auto& make : stacks) {
+        std::vector<Result<Reconstruction>> runs;
+        for (unsigned t : {1u, 2u, 3u}) {
+            ReconstructOptions o;
+            o.threads = t;
+            runs.push_back(reconstruct(transformed(make(), 1.0, kOffset), o));
+        }
+        // Measured: both are valid solids there, settled as unmoved (the
+        // tubes stack's stuck edge is found and the plane united).
+        for (const Result<Reconstruction>& r : runs) {
+            REQUIRE_MESSAGE(r.ok(), r.error.to_string());
+            CHECK(r.value.report.mesh.is_valid_solid());
+            CHECK(same_mesh(r.value.mesh, runs[0].value.mesh));
+        }
+    }
 }
 
 }  // TEST_SUITE
