@@ -1,6 +1,6 @@
 // bench_fidelity.cpp — the fidelity table of docs/FIDELITY.md: real meshes
 // (fixtures/real/*.off, CGAL's CC0 data) sliced at N = 20, 40, 80 along z
-// (the femur also at 100, 150, 300 and 500, where the surfacing fallback
+// (the femur also at 100, 150, 300, 350 and 500, where the surfacing fallback
 // and the plane settling matter),
 // reconstructed by contour-map-BG and by direct BG, and compared with the
 // mesh at the N - 1 mid-planes (compare.hpp).
@@ -33,7 +33,7 @@ constexpr int kCounts[] = {20, 40, 80};
 /// Extra densities for the femur: its sections have many small holes, and
 /// crossing surfacing calls (docs/FIDELITY.md section 2) and contacts
 /// between adjacent slabs (settle_plane) show up there.
-constexpr int kFemurCounts[] = {100, 150, 300, 500};
+constexpr int kFemurCounts[] = {100, 150, 300, 350, 500};
 
 /// "yes"/"no" for the table.
 const char* yn(bool b) { return b ? "yes" : "no"; }
