@@ -94,10 +94,11 @@ constexpr std::size_t kChunkPerThread = 6;
 /// How many settled slice planes below the one being settled may be
 /// settled again when a rebuild changed their slab above (a cascade goes
 /// one plane further down only when the rebuild there changed the slab's
-/// lower plane too; femur N = 20 .. 500: at most 1 level). A fixed depth,
-/// so that the result does not depend on the chunking; the stream keeps
-/// that many more slabs per call and slices alive.
-constexpr std::size_t kResettleDepth = 4;
+/// lower plane too; femur N = 20 .. 500: one plane re-tested at most, no
+/// contact found there). A fixed depth, so that the result does not depend
+/// on the chunking; the stream keeps that many more per-call slab builds
+/// and slices alive (syn1, 1 thread: peak +0.5 MB at 2, +13 MB at 4).
+constexpr std::size_t kResettleDepth = 2;
 
 /// Frees what a slice's two slabs needed, keeping only its subdivided
 /// points for the assembly; the input contours go too (polygons hold copies
