@@ -94,6 +94,16 @@ constexpr std::size_t kAheadPerThread = 6;
 /// At least this many ahead (plane p's settling needs slice p + 1).
 constexpr std::size_t kMinAhead = 3;
 
+/// How many settled slice planes below the one being settled may be
+/// settled again when a rebuild changed their slab above (a cascade goes
+/// one plane further down only when the rebuild there changed the slab's
+/// lower plane too; femur N = 20 .. 500: one plane re-tested at most, no
+/// contact found there). A fixed depth, so that the result does not depend
+/// on the order the threads take tasks in; the stream keeps that many more
+/// per-call slab builds and slices alive (syn1, 1 thread: peak +0.5 MB at
+/// 2, +13 MB at 4).
+constexpr std::size_t kResettleDepth = 2;
+
 /// Frees what a slice's two slabs needed, keeping only its subdivided
 /// points for the assembly; the input contours go too (polygons hold copies
 /// and nothing downstream reads them).
@@ -206,6 +216,42 @@ struct Stream {
         }
     }
 
+    /// The test of plane p on its two slabs as they are now.
+    detail::PlaneContacts test_plane(std::size_t p) {
+        return detail::find_plane_contacts(below(p), &slices[p], slice_at(p + 1), options,
+                                           slab_calls[p], slab_calls[p + 1]);
+    }
+
+    /// Settles plane p (its first test found[p], recorded in the report),
+    /// then, lowest first, every plane q in [p - kResettleDepth, p) whose
+    /// slabs a rebuild since changed in it (slab q + 1 rebuilt by plane
+    /// q + 1 in its lower plane, slab q by plane q - 1), until none is
+    /// left: each settling that rebuilds unites calls, so this ends.
+    /// Returns whether slab p + 1 was rebuilt (plane p + 1's test is then
+    /// stale). Touches slabs p - kResettleDepth .. p + 1 and slices
+    /// p - kResettleDepth - 1 .. p + 1 only.
+    bool settle_down(std::size_t p) {
+        report.slabs[p].contact_pairs = found[p].crossing_pairs;
+        report.slabs[p].contact_edges = found[p].stuck_edges;
+        const std::size_t lowest = p - std::min(p, kResettleDepth);
+        std::vector<std::uint8_t> again(p + 1 - lowest, 0);  // plane lowest + j to settle again
+        detail::PlaneContacts current = std::move(found[p]);
+        bool above_rebuilt = false;
+        for (std::size_t q = p;;) {
+            const detail::PlaneSettled r = detail::settle_plane(
+                below(q), &slices[q], slice_at(q + 1), options, std::move(current),
+                report.slabs[q], slab_calls[q], report.slabs[q + 1], slab_calls[q + 1]);
+            if (q == p) above_rebuilt |= r.above_rebuilt;
+            else if (r.above_rebuilt) again[q + 1 - lowest] = 1;
+            if (r.below_lower_changed && q > lowest) again[q - 1 - lowest] = 1;
+            const auto next = std::find(again.begin(), again.end(), std::uint8_t{1});
+            if (next == again.end()) return above_rebuilt;
+            *next = 0;
+            q = lowest + static_cast<std::size_t>(next - again.begin());
+            current = test_plane(q);
+        }
+    }
+
     /// Runs one task (outside mu); each writes only its own slots.
     void run(Job job, std::size_t x) {
         const auto ts = Clock::now();
@@ -220,24 +266,24 @@ struct Stream {
                                               options, report.slabs[x], slab_calls[x]);
             break;
         case Job::Test:
-            found[x] = detail::find_plane_contacts(below(x), &slices[x], slice_at(x + 1), options,
-                                                   slab_calls[x], slab_calls[x + 1]);
+            found[x] = test_plane(x);
             break;
         case Job::Settle: {
             // Plane x (slice x) joins slab x (below) and slab x + 1 (above):
             // their contacts are settled in plane order (a plane may rebuild
-            // both its slabs); then slab x is final and slice x - 1 is not
-            // needed again (slabs x - 1, x and planes x - 2 .. x are done).
+            // both its slabs, and settle_down may settle the planes down to
+            // x - kResettleDepth again); then slab x - kResettleDepth is
+            // final and slice x - kResettleDepth - 1 is not needed again.
             // A test run before the plane below rebuilt slab x is run again:
             // the same result as testing each plane in turn.
-            if (test_state[x] != 2 || stale[x])
-                found[x] = detail::find_plane_contacts(below(x), &slices[x], slice_at(x + 1),
-                                                       options, slab_calls[x], slab_calls[x + 1]);
-            rebuilt[x] = detail::settle_plane(below(x), &slices[x], slice_at(x + 1), options,
-                                              std::move(found[x]), report.slabs[x], slab_calls[x],
-                                              report.slabs[x + 1], slab_calls[x + 1]);
-            detail::flatten(slab_calls[x], slab_tris[x]);
-            if (x > 0) drop_slice(slices[x - 1], stack.slices[x - 1], points[x - 1]);
+            if (test_state[x] != 2 || stale[x]) found[x] = test_plane(x);
+            rebuilt[x] = settle_down(x);
+            if (x >= kResettleDepth)
+                detail::flatten(slab_calls[x - kResettleDepth], slab_tris[x - kResettleDepth]);
+            if (x >= kResettleDepth + 1) {
+                const std::size_t d = x - kResettleDepth - 1;
+                drop_slice(slices[d], stack.slices[d], points[d]);
+            }
             break;
         }
         case Job::None:
@@ -369,7 +415,8 @@ Result<Reconstruction> reconstruct(Stack stack, const ReconstructOptions& option
             result.error = e;
             return result;
         }
-    detail::flatten(stream.slab_calls[n], stream.slab_tris[n]);
+    for (std::size_t k = n - std::min(n, kResettleDepth); k <= n; ++k)  // not flattened by a settling
+        detail::flatten(stream.slab_calls[k], stream.slab_tris[k]);
     for (std::size_t i = 0; i < n; ++i)
         if (stream.points[i].empty())
             drop_slice(stream.slices[i], stack.slices[i], stream.points[i]);

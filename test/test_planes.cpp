@@ -13,9 +13,28 @@
 //     (before settle_plane) 50 self-intersecting pairs. The crossing
 //     triangles of both slabs, as built, are the report's contact_pairs;
 //     the result is a valid solid, the same for 1, 2 and 3 threads;
-//   * a stack without any contact keeps every call as the mapping made it.
+//   * two hole tubes closing onto one edge from both sides: slice 1 has a
+//     large hole B (tiled by rule (ii) from both sides), slices 0 and 2 a
+//     small hole A at the same place half over B's edge, processed along
+//     its parent by rule (iii) in both slabs. Both slabs split slice 1
+//     into {outer}, {B}; both tubes of A close with a ridge on the same
+//     edge of the outer contour's triangulation, so that edge has four
+//     lateral faces (two voids touching along it), which the pinch repair
+//     cannot split and uniting the touching calls cannot change (they are
+//     one call on each side already). On 7271c0a: one non-manifold edge;
+//     now every call at the plane is united (direct BG there): a valid
+//     solid, the same for 1, 2 and 3 threads;
+//   * a stack without any contact keeps every call as the mapping made it;
+//   * both contact stacks at huge and tiny coordinates: scaled by 2^60 and
+//     2^-60 (exact in binary floating point, and every predicate is
+//     scale-invariant) the triangles are the same as unscaled and the
+//     points the scaled ones; moved by 1e9 (the coordinates keep about 7
+//     digits of the unit square) valid solids, the same bytes at 1, 2 and
+//     3 threads.
 #include <doctest/doctest.h>
 
+#include <cmath>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -47,6 +66,44 @@ Stack contact_stack() {
         if (s == 0) sl.contours.push_back(square(0.1, 0.1, 0.2, true));
         if (s == 1) sl.contours.push_back(square(0.3, 0.1, 0.08, true));
         st.slices.push_back(std::move(sl));
+    }
+    return st;
+}
+
+/// The stack of the second case of the file comment: the unit square
+/// (half-size 1) on three slices, slices 0 and 2 with hole A (half-size
+/// 0.05 about (0.3, 0.1)), slice 1 with hole B (half-size 0.2 about (0.1,
+/// 0.1)); A lies half over B (overlap 0.005 = 0.5 of A, 0.03 of B).
+Stack touching_tubes_stack() {
+    Stack st;
+    for (int s = 0; s < 3; ++s) {
+        Slice sl;
+        sl.z = 0.3 * s;
+        sl.contours.push_back(square(0.0, 0.0, 1.0, false));
+        if (s == 1) sl.contours.push_back(square(0.1, 0.1, 0.2, true));
+        else sl.contours.push_back(square(0.3, 0.1, 0.05, true));
+        st.slices.push_back(std::move(sl));
+    }
+    return st;
+}
+
+/// Whether two meshes have the same vertices and triangles, bit for bit.
+bool same_mesh(const TriangleMesh& a, const TriangleMesh& b) {
+    if (a.triangles != b.triangles || a.vertices.size() != b.vertices.size()) return false;
+    for (std::size_t v = 0; v < a.vertices.size(); ++v)
+        if (a.vertices[v].x != b.vertices[v].x || a.vertices[v].y != b.vertices[v].y ||
+            a.vertices[v].z != b.vertices[v].z)
+            return false;
+    return true;
+}
+
+/// The stack with every point mapped by (x, y) -> (s x + d, s y + d) and
+/// every z by z -> s z + d.
+Stack transformed(Stack st, double s, double d) {
+    for (Slice& sl : st.slices) {
+        sl.z = s * sl.z + d;
+        for (Contour& c : sl.contours)
+            for (Point2& p : c.points) p = {s * p.x + d, s * p.y + d};
     }
     return st;
 }
@@ -113,6 +170,39 @@ TEST_CASE("planes: the settled contact gives the same bytes for 1, 2 and 3 threa
     }
 }
 
+TEST_CASE("planes: two hole tubes closing onto one edge from both sides are settled") {
+    std::vector<TriangleMesh> meshes;
+    for (unsigned t : {1u, 2u, 3u}) {
+        ReconstructOptions o;
+        o.threads = t;
+        const Result<Reconstruction> r = reconstruct(touching_tubes_stack(), o);
+        REQUIRE_MESSAGE(r.ok(), r.error.to_string());
+        const ReconstructReport& rep = r.value.report;
+        REQUIRE(rep.slabs.size() == 4);
+        // The mapping as designed: A along its parent by (iii) in both
+        // slabs, B tiled by (ii) from both sides.
+        CHECK(hole_rule(rep.slabs[1], true) == ScreenRule::OneHandle);
+        CHECK(hole_rule(rep.slabs[1], false) == ScreenRule::TileHole);
+        CHECK(hole_rule(rep.slabs[2], true) == ScreenRule::TileHole);
+        CHECK(hole_rule(rep.slabs[2], false) == ScreenRule::OneHandle);
+        // As built, the slabs at plane 1 split slice 1 alike, so nothing
+        // crossed; they shared an edge the pinch repair cannot split.
+        CHECK(rep.slabs[1].contact_pairs == 0);
+        CHECK(rep.slabs[1].contact_edges == 1);
+        // Settled: both slabs hold slice 1's outer contour and B in one call.
+        REQUIRE(rep.slabs[1].merges.size() == 1);
+        CHECK(rep.slabs[1].merges[0].upper == std::vector<std::uint32_t>{0, 1});
+        REQUIRE(rep.slabs[2].merges.size() == 1);
+        CHECK(rep.slabs[2].merges[0].lower == std::vector<std::uint32_t>{0, 1});
+        CHECK(rep.mesh.nonmanifold_edges == 0);
+        CHECK(rep.mesh.self_intersections.intersecting_pairs == 0);
+        CHECK(rep.mesh.is_valid_solid());
+        meshes.push_back(r.value.mesh);
+    }
+    CHECK(same_mesh(meshes[1], meshes[0]));
+    CHECK(same_mesh(meshes[2], meshes[0]));
+}
+
 TEST_CASE("planes: without a contact every call stays as the mapping made it") {
     // The same square with one hole through all three slices: one hole
     // group per slab, (iv) direct; the two slabs at each plane see the
@@ -136,6 +226,58 @@ TEST_CASE("planes: without a contact every call stays as the mapping made it") {
     CHECK(r.value.report.mesh.is_valid_solid());
     REQUIRE(r.value.report.mesh.components.size() == 1);
     CHECK(r.value.report.mesh.components[0].genus == 1);
+}
+
+TEST_CASE("planes: the contact stacks at 2^60 and 2^-60 give the same triangles") {
+    const std::function<Stack()> stacks[] = {contact_stack, touching_tubes_stack};
+    for (const auto& make : stacks) {
+        ReconstructOptions o;
+        o.threads = 2;
+        const Result<Reconstruction> ref = reconstruct(make(), o);
+        REQUIRE(ref.ok());
+        REQUIRE(ref.value.report.mesh.is_valid_solid());
+        for (const int e : {60, -60}) {
+            CAPTURE(e);
+            const double s = std::ldexp(1.0, e);
+            const Result<Reconstruction> r = reconstruct(transformed(make(), s, 0.0), o);
+            REQUIRE_MESSAGE(r.ok(), r.error.to_string());
+            CHECK(r.value.report.mesh.is_valid_solid());
+            CHECK(r.value.mesh.triangles == ref.value.mesh.triangles);
+            REQUIRE(r.value.mesh.vertices.size() == ref.value.mesh.vertices.size());
+            bool scaled = true;
+            for (std::size_t v = 0; v < r.value.mesh.vertices.size(); ++v) {
+                const Point3 a = r.value.mesh.vertices[v], b = ref.value.mesh.vertices[v];
+                scaled = scaled && a.x == s * b.x && a.y == s * b.y && a.z == s * b.z;
+            }
+            CHECK(scaled);
+            // The plane settling did the same there.
+            for (std::size_t k = 0; k < r.value.report.slabs.size(); ++k) {
+                CHECK(r.value.report.slabs[k].contact_pairs == ref.value.report.slabs[k].contact_pairs);
+                CHECK(r.value.report.slabs[k].contact_edges == ref.value.report.slabs[k].contact_edges);
+                CHECK(r.value.report.slabs[k].merges.size() == ref.value.report.slabs[k].merges.size());
+            }
+        }
+    }
+}
+
+TEST_CASE("planes: the contact stacks moved by 1e9 are valid solids, the same for 1, 2, 3 threads") {
+    constexpr double kOffset = 1e9;
+    const std::function<Stack()> stacks[] = {contact_stack, touching_tubes_stack};
+    for (const auto& make : stacks) {
+        std::vector<Result<Reconstruction>> runs;
+        for (unsigned t : {1u, 2u, 3u}) {
+            ReconstructOptions o;
+            o.threads = t;
+            runs.push_back(reconstruct(transformed(make(), 1.0, kOffset), o));
+        }
+        // Measured: both are valid solids there, settled as unmoved (the
+        // tubes stack's stuck edge is found and the plane united).
+        for (const Result<Reconstruction>& r : runs) {
+            REQUIRE_MESSAGE(r.ok(), r.error.to_string());
+            CHECK(r.value.report.mesh.is_valid_solid());
+            CHECK(same_mesh(r.value.mesh, runs[0].value.mesh));
+        }
+    }
 }
 
 }  // TEST_SUITE
