@@ -30,13 +30,15 @@
 // Locality: every face around an edge at v has v, so v's fans are decided
 // by v's star alone (its corners, the halfedges into and out of v grouped
 // by their other endpoint, which are exactly the edges at v with all their
-// faces). plan_pinch_repair decides the listed vertices this way without
-// changing the mesh, apply_pinch_repair carries the plan out, and
-// repair_pinches lists every vertex. The pipeline lists only the topology
-// check's pinched vertices and endpoints of non-manifold edges (no other
-// vertex can split: with two-face edges only, the fans are the check's) and
-// updates the check's report instead of checking again
-// (update_report_after_repair, at the end).
+// faces; an edge between two listed vertices is paired from each end, with
+// the same halfedges in the same order, so the same way). plan_pinch_repair
+// decides the listed vertices this way without changing the mesh,
+// apply_pinch_repair carries the plan out, and repair_pinches lists every
+// vertex. The pipeline lists only the topology check's pinched vertices and
+// endpoints of non-manifold edges (at any other vertex every edge has at
+// most two faces, so its fans are the check's fans: one) and updates the
+// check's report instead of checking again (update_report_after_repair, at
+// the end).
 #include <algorithm>
 #include <cassert>
 #include <iterator>
