@@ -208,9 +208,10 @@ bool is_pinched(const TriangleMesh& mesh, const std::uint32_t* star, std::uint32
 
 /// Per edge: valence and orientation; the components (faces joined through
 /// edges, ordered by their smallest face) with their edge counts and
-/// flags; the boundary loops; all non-manifold edges into *defects when given. Returns each face's component (kNone for an
-/// unusable face). The edge arrays and union-finds live only here, so they
-/// are freed before the corners are grouped by vertex.
+/// flags; the boundary loops; every non-manifold edge into *defects when
+/// given. Returns each face's component (kNone for an unusable face). The
+/// edge arrays and union-finds live only here, so they are freed before the
+/// corners are grouped by vertex.
 std::vector<std::uint32_t> edge_pass(const TriangleMesh& mesh, const std::vector<std::uint8_t>& flags,
                                      unsigned threads, MeshReport& rep, TopologyDefects* defects) {
     const std::uint32_t nv = static_cast<std::uint32_t>(mesh.vertices.size());
