@@ -144,6 +144,37 @@ Point3 point_of(const PlaneSlices& ps, std::uint32_t g) {
     return {p.x, p.y, s->slice->z};
 }
 
+/// Removes pairs of triangles with the same vertices in opposite
+/// orientations, as the assembly does (reconstruct_assemble.cpp, step 1:
+/// per vertex set, min(even, odd) pairs); the order of the rest is kept.
+void cancel_twins(std::vector<Tri>& tris) {
+    // (smallest corner first, the other two ascending; odd orientation; index)
+    std::vector<std::pair<std::array<std::uint32_t, 4>, std::uint32_t>> keys;
+    for (std::uint32_t i = 0; i < tris.size(); ++i) {
+        Tri t = tris[i];
+        std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+        keys.push_back({{t[0], std::min(t[1], t[2]), std::max(t[1], t[2]), t[1] > t[2] ? 1u : 0u}, i});
+    }
+    std::sort(keys.begin(), keys.end());
+    std::vector<std::uint8_t> gone(tris.size(), 0);
+    for (std::size_t i = 0; i < keys.size();) {
+        std::size_t j = i, mid = i;
+        auto same_set = [&](std::size_t k) {
+            return keys[k].first[0] == keys[i].first[0] && keys[k].first[1] == keys[i].first[1] &&
+                   keys[k].first[2] == keys[i].first[2];
+        };
+        while (j < keys.size() && same_set(j)) ++j;
+        while (mid < j && keys[mid].first[3] == 0) ++mid;
+        for (std::size_t k = 0; k < std::min(mid - i, j - mid); ++k)
+            gone[keys[i + k].second] = gone[keys[mid + k].second] = 1;
+        i = j;
+    }
+    std::size_t w = 0;
+    for (std::size_t i = 0; i < tris.size(); ++i)
+        if (!gone[i]) tris[w++] = tris[i];
+    tris.resize(w);
+}
+
 /// The shared edges that repair_pinches would leave with more than two
 /// faces. The repair decides at each endpoint from the faces around it
 /// (their angles about the edge, and the fans they form), all of which
@@ -170,13 +201,21 @@ std::vector<SharedEdge> unrepairable(const PlaneSlices& ps, const SlabBuild& bel
     };
     std::vector<SharedEdge> out;
     for (SharedEdge& e : edges) {
+        // The star as the assembled mesh will have it: every triangle at a,
+        // then those at b without a (a triangle on the edge once), minus
+        // the opposite twins the assembly cancels (caps of one region from
+        // both slabs), which would otherwise join fans that the assembled
+        // mesh keeps apart.
         std::vector<Tri> tris;
         for (std::uint32_t v : {e.a, e.b}) {
             const auto r = range(v);
-            for (auto it = r.first; it != r.second; ++it) tris.push_back(it->second);
+            for (auto it = r.first; it != r.second; ++it) {
+                const Tri& t = it->second;
+                if (v == e.b && (t[0] == e.a || t[1] == e.a || t[2] == e.a)) continue;
+                tris.push_back(t);
+            }
         }
-        std::sort(tris.begin(), tris.end());
-        tris.erase(std::unique(tris.begin(), tris.end()), tris.end());
+        cancel_twins(tris);
         TriangleMesh star;
         std::vector<std::uint32_t> ids;  // star vertex -> global id, sorted after the pass
         for (const Tri& t : tris) ids.insert(ids.end(), t.begin(), t.end());
@@ -187,13 +226,33 @@ std::vector<SharedEdge> unrepairable(const PlaneSlices& ps, const SlabBuild& bel
         };
         for (std::uint32_t g : ids) star.vertices.push_back(point_of(ps, g));
         for (const Tri& t : tris) star.triangles.push_back({id(t[0]), id(t[1]), id(t[2])});
-        (void)repair_pinches(star);  // copies get new ids: faces still on (a, b) were not split off
         const std::uint32_t sa = id(e.a), sb = id(e.b);
-        std::uint32_t faces = 0;
+        const Point3 pa = star.vertices[sa], pb = star.vertices[sb];
+        (void)repair_pinches(star);
+        // The repair gives further fans of a vertex new copies (same point,
+        // appended): the edge is split when no pair of copies of a and b
+        // (the originals included) keeps more than two faces. Points are
+        // distinct within a slice, so a copy of a is a vertex at a's point.
+        std::vector<std::pair<std::uint32_t, std::uint32_t>> on_edge;  // (copy of a, copy of b)
+        auto at_point = [&](std::uint32_t v, const Point3& p) {
+            const Point3& q = star.vertices[v];
+            return q.x == p.x && q.y == p.y && q.z == p.z;
+        };
         for (const Tri& t : star.triangles) {
-            int hits = 0;
-            for (std::uint32_t v : t) hits += (v == sa) + (v == sb);
-            faces += hits == 2;
+            std::uint32_t ca = kNone, cb = kNone;
+            for (std::uint32_t v : t) {
+                if (at_point(v, pa)) ca = v;
+                else if (at_point(v, pb)) cb = v;
+            }
+            if (ca != kNone && cb != kNone) on_edge.push_back({ca, cb});
+        }
+        std::sort(on_edge.begin(), on_edge.end());
+        std::uint32_t faces = 0;  // the most faces on one copy of the edge
+        for (std::size_t i = 0; i < on_edge.size();) {
+            std::size_t j = i;
+            while (j < on_edge.size() && on_edge[j] == on_edge[i]) ++j;
+            faces = std::max(faces, static_cast<std::uint32_t>(j - i));
+            i = j;
         }
         if (faces > 2) out.push_back(std::move(e));
     }

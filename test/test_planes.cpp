@@ -24,6 +24,15 @@
 //     one call on each side already). On 7271c0a: one non-manifold edge;
 //     now every call at the plane is united (direct BG there): a valid
 //     solid, the same for 1, 2 and 3 threads;
+//   * a five-slice stack (found by a random search over squares with
+//     holes) where plane 1 has two such tubes on one edge, whose first
+//     ends on the outer contour: the pinch repair there gives both ends
+//     new copies and moves all four faces to them, which the contact test
+//     counted as split (it looked for faces left on the original ids);
+//     and settling plane 1 rebuilds slab 1 so that it then touches the
+//     virtual slab 0 in plane 0, settled before. On 7271c0a: 2
+//     non-manifold edges; with the copies counted but plane 0 not settled
+//     again (kResettleDepth 0): 1; now a valid solid;
 //   * a stack without any contact keeps every call as the mapping made it;
 //   * both contact stacks at huge and tiny coordinates: scaled by 2^60 and
 //     2^-60 (exact in binary floating point, and every predicate is
@@ -82,6 +91,29 @@ Stack touching_tubes_stack() {
         sl.contours.push_back(square(0.0, 0.0, 1.0, false));
         if (s == 1) sl.contours.push_back(square(0.1, 0.1, 0.2, true));
         else sl.contours.push_back(square(0.3, 0.1, 0.05, true));
+        st.slices.push_back(std::move(sl));
+    }
+    return st;
+}
+
+/// The stack of the third case of the file comment: five slices of the
+/// unit square (half-size 1) with holes of half-sizes 0.04 .. 0.2.
+Stack cascade_stack() {
+    struct Hole {
+        double cx, cy, h;
+    };
+    const std::vector<std::vector<Hole>> holes = {
+        {{-0.45, -0.5, 0.05}, {0.5, -0.35, 0.15}},
+        {{0.3, 0.1, 0.05}, {-0.65, -0.5, 0.2}, {0.5, -0.55, 0.04}},
+        {{0.1, 0.1, 0.2}, {-0.45, -0.5, 0.05}, {0.5, -0.35, 0.15}},
+        {{0.3, 0.1, 0.05}, {-0.45, -0.5, 0.05}, {0.5, -0.35, 0.15}},
+        {{0.1, 0.1, 0.2}, {-0.45, -0.5, 0.05}, {0.5, -0.35, 0.15}}};
+    Stack st;
+    for (std::size_t s = 0; s < holes.size(); ++s) {
+        Slice sl;
+        sl.z = 0.3 * static_cast<double>(s);
+        sl.contours.push_back(square(0.0, 0.0, 1.0, false));
+        for (const Hole& h : holes[s]) sl.contours.push_back(square(h.cx, h.cy, h.h, true));
         st.slices.push_back(std::move(sl));
     }
     return st;
@@ -194,6 +226,32 @@ TEST_CASE("planes: two hole tubes closing onto one edge from both sides are sett
         CHECK(rep.slabs[1].merges[0].upper == std::vector<std::uint32_t>{0, 1});
         REQUIRE(rep.slabs[2].merges.size() == 1);
         CHECK(rep.slabs[2].merges[0].lower == std::vector<std::uint32_t>{0, 1});
+        CHECK(rep.mesh.nonmanifold_edges == 0);
+        CHECK(rep.mesh.self_intersections.intersecting_pairs == 0);
+        CHECK(rep.mesh.is_valid_solid());
+        meshes.push_back(r.value.mesh);
+    }
+    CHECK(same_mesh(meshes[1], meshes[0]));
+    CHECK(same_mesh(meshes[2], meshes[0]));
+}
+
+TEST_CASE("planes: an edge split onto copies is a contact, and a plane changed by a rebuild above is settled again") {
+    std::vector<TriangleMesh> meshes;
+    for (unsigned t : {1u, 2u, 3u}) {
+        ReconstructOptions o;
+        o.threads = t;
+        const Result<Reconstruction> r = reconstruct(cascade_stack(), o);
+        REQUIRE_MESSAGE(r.ok(), r.error.to_string());
+        const ReconstructReport& rep = r.value.report;
+        REQUIRE(rep.slabs.size() == 6);
+        // Plane 1 as built: the two tubes on one edge, found.
+        CHECK(rep.slabs[1].contact_edges == 1);
+        // Plane 0 as built had no contact; slab 1 was rebuilt for plane 1,
+        // and its calls at slice 0 were united when plane 0 was settled again.
+        CHECK(rep.slabs[0].contact_pairs == 0);
+        CHECK(rep.slabs[0].contact_edges == 0);
+        REQUIRE(rep.slabs[1].merges.size() == 1);
+        CHECK(rep.slabs[1].merges[0].lower == std::vector<std::uint32_t>{0, 1, 2});
         CHECK(rep.mesh.nonmanifold_edges == 0);
         CHECK(rep.mesh.self_intersections.intersecting_pairs == 0);
         CHECK(rep.mesh.is_valid_solid());
