@@ -1,9 +1,10 @@
 // test_reconstruct_threads.cpp — the streamed pipeline (reconstruct.cpp)
 // writes the same bytes whatever the thread count: the bundled demo stack and
 // a real sliced mesh (more slices than the stream prepares ahead at every
-// thread count tried: 20 against 6 per thread), reconstructed with 1, 2 and 3 threads, give the same
-// OBJ text and the same report (timings zeroed); the threaded validation
-// gives the sequential repairs and first error.
+// thread count tried: 20 against 6 per thread), reconstructed with 1, 2
+// and 3 threads, give the same OBJ text and the same report (timings
+// zeroed); the threaded validation gives the sequential repairs and first
+// error.
 #include <doctest/doctest.h>
 
 #include <string>
