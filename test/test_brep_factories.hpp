@@ -16,6 +16,16 @@ using cmbg::Point3;
 using cmbg::TriangleMesh;
 using Tri = std::array<std::uint32_t, 3>;
 
+/// Whether two meshes have the same vertices and triangles, bit for bit.
+inline bool same_mesh(const TriangleMesh& a, const TriangleMesh& b) {
+    if (a.triangles != b.triangles || a.vertices.size() != b.vertices.size()) return false;
+    for (std::size_t v = 0; v < a.vertices.size(); ++v)
+        if (a.vertices[v].x != b.vertices[v].x || a.vertices[v].y != b.vertices[v].y ||
+            a.vertices[v].z != b.vertices[v].z)
+            return false;
+    return true;
+}
+
 /// Unit right tetrahedron (0,0,0), e_x, e_y, e_z, outward; volume 1/6.
 inline TriangleMesh tetrahedron(Point3 o = {0, 0, 0}, double s = 1.0) {
     TriangleMesh m;

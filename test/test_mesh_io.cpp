@@ -18,14 +18,6 @@ using namespace testmesh;
 
 namespace {
 
-/// Same vertices (exactly) and triangles.
-bool same_mesh(const TriangleMesh& a, const TriangleMesh& b) {
-    if (a.vertices.size() != b.vertices.size() || a.triangles != b.triangles) return false;
-    for (std::size_t i = 0; i < a.vertices.size(); ++i)
-        if (!(a.vertices[i] == b.vertices[i])) return false;
-    return true;
-}
-
 /// Same triangles corner by corner in coordinates (vertex numbering may differ).
 bool same_geometry(const TriangleMesh& a, const TriangleMesh& b) {
     if (a.triangles.size() != b.triangles.size()) return false;

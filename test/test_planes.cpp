@@ -49,6 +49,7 @@
 
 #include "cmbg/brep.hpp"
 #include "cmbg/reconstruct.hpp"
+#include "test_brep_factories.hpp"
 
 using namespace cmbg;
 
@@ -119,15 +120,7 @@ Stack cascade_stack() {
     return st;
 }
 
-/// Whether two meshes have the same vertices and triangles, bit for bit.
-bool same_mesh(const TriangleMesh& a, const TriangleMesh& b) {
-    if (a.triangles != b.triangles || a.vertices.size() != b.vertices.size()) return false;
-    for (std::size_t v = 0; v < a.vertices.size(); ++v)
-        if (a.vertices[v].x != b.vertices[v].x || a.vertices[v].y != b.vertices[v].y ||
-            a.vertices[v].z != b.vertices[v].z)
-            return false;
-    return true;
-}
+using testmesh::same_mesh;
 
 /// The stack with every point mapped by (x, y) -> (s x + d, s y + d) and
 /// every z by z -> s z + d.
