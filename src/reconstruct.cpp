@@ -171,7 +171,8 @@ struct Stream {
         }
         next_test = std::max(next_test, next_settle + (settling ? 1 : 0));
         const std::size_t t = next_test;
-        // A test reads slabs t and t + 1; settling plane t - 1 may rebuild slab t.
+        // A test reads slabs t and t + 1; settling plane t - 1 may rebuild slab t
+        // (and settling planes below it again touches only slabs up to t).
         if (!failed() && t < n && slab_done[t] && slab_done[t + 1] && test_state[t] == 0 &&
             !(settling && next_settle + 1 == t)) {
             test_state[t] = 1;
@@ -383,13 +384,16 @@ Result<Reconstruction> reconstruct(Stack stack, const ReconstructOptions& option
 
     // The stream. Slab k = 0 .. n lies between slice k - 1 and slice k
     // (virtual empty slices at both ends give the end caps); slice i is
-    // needed only by slabs i and i + 1 and the planes i - 1 .. i + 1. The
+    // needed only by slabs i and i + 1 and the planes i - 1 .. i + 1 (and
+    // their settling again from up to kResettleDepth planes higher). The
     // threads take tasks as they become ready (Stream::pick): prepare slice
     // i (at most `ahead` slices past the oldest unsettled plane), then in
     // slice order register it (repairs, stats, mesh offset); slab k once
     // slices k - 1 and k are registered; the test of plane p once slabs p
-    // and p + 1 are done; the settling of plane p (slab p final, slice p - 1
-    // dropped) in plane order. No barrier: a thread waits only when nothing
+    // and p + 1 are done; the settling of plane p (planes down to
+    // p - kResettleDepth settled again where a rebuild changed them; slab
+    // p - kResettleDepth final, slice p - kResettleDepth - 1 dropped) in
+    // plane order. No barrier: a thread waits only when nothing
     // is ready. Every task writes only its own slots, registration and
     // settling go in slice order, so the result is the same for any thread
     // count and the same as preparing everything first: the first slice
