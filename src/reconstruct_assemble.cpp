@@ -68,53 +68,6 @@ struct Soup {
     std::vector<std::uint32_t> rank;                ///< per vertex: rank among its slice's used ones, or kNone
 };
 
-/// The order key of a triangle for pairing: its sorted vertices, its
-/// orientation relative to that order, its place in the concatenation.
-struct PairKey {
-    std::uint32_t a, b, c;  ///< a < b < c (or equal for repeated indices)
-    std::uint32_t odd;      ///< 1 when, smallest first, the other two descend
-    std::uint32_t order;    ///< global triangle index
-
-    bool operator<(const PairKey& o) const {
-        if (a != o.a) return a < o.a;
-        if (b != o.b) return b < o.b;
-        if (c != o.c) return c < o.c;
-        if (odd != o.odd) return odd < o.odd;
-        return order < o.order;
-    }
-    /// Same vertex set.
-    bool same_set(const PairKey& o) const { return a == o.a && b == o.b && c == o.c; }
-};
-
-/// The pairing key of triangle t at place `order`.
-PairKey pair_key(Tri t, std::uint32_t order) {
-    // Rotating the smallest index first keeps the orientation.
-    const auto m = std::min_element(t.begin(), t.end()) - t.begin();
-    std::rotate(t.begin(), t.begin() + m, t.end());
-    return {t[0], std::min(t[1], t[2]), std::max(t[1], t[2]), t[1] > t[2] ? 1u : 0u, order};
-}
-
-/// Cancels opposite pairs among the keyed triangles (order = global
-/// index, so index order is concatenation order), marking them in gone.
-/// Returns the pair count.
-std::uint64_t cancel_pairs(std::vector<PairKey>& keys, std::vector<std::uint8_t>& gone) {
-    std::sort(keys.begin(), keys.end());
-    std::uint64_t pairs = 0;
-    for (std::size_t i = 0; i < keys.size();) {
-        std::size_t j = i, mid = i;
-        while (j < keys.size() && keys[j].same_set(keys[i])) ++j;
-        while (mid < j && !keys[mid].odd) ++mid;
-        const std::size_t cancel = std::min(mid - i, j - mid);
-        for (std::size_t k = 0; k < cancel; ++k) {
-            gone[keys[i + k].order] = 1;
-            gone[keys[mid + k].order] = 1;
-        }
-        pairs += cancel;
-        i = j;
-    }
-    return pairs;
-}
-
 /// Step 1 for slab k's lateral triangles, after classifying its
 /// triangles (ids below slice_begin[k] are in slice k - 1).
 std::uint64_t classify_and_cancel(Soup& s, std::size_t k) {
@@ -273,6 +226,24 @@ AssemblyCounts assemble_slabs(std::vector<std::vector<Tri>>& slab_tris,
         assert(w == tri_first[k + 1]);
     });
     return counts;
+}
+
+std::uint64_t cancel_pairs(std::vector<PairKey>& keys, std::vector<std::uint8_t>& gone) {
+    std::sort(keys.begin(), keys.end());
+    std::uint64_t pairs = 0;
+    for (std::size_t i = 0; i < keys.size();) {
+        std::size_t j = i, mid = i;
+        while (j < keys.size() && keys[j].same_set(keys[i])) ++j;
+        while (mid < j && !keys[mid].odd) ++mid;
+        const std::size_t cancel = std::min(mid - i, j - mid);
+        for (std::size_t k = 0; k < cancel; ++k) {
+            gone[keys[i + k].order] = 1;
+            gone[keys[mid + k].order] = 1;
+        }
+        pairs += cancel;
+        i = j;
+    }
+    return pairs;
 }
 
 }  // namespace cmbg::detail

@@ -1,7 +1,9 @@
 // reconstruct_internal.hpp — pieces shared by the pipeline's files (not installed).
 #pragma once
 
+#include <algorithm>
 #include <array>
+#include <cstdint>
 #include <unordered_map>
 #include <vector>
 
@@ -53,6 +55,39 @@ struct AssemblyCounts {
     std::uint64_t cancelled_caps = 0;  ///< pairs of opposite triangles on equal vertices
     std::uint64_t flat_triangles = 0;  ///< triangles of parts lying in one slice plane
 };
+
+/// The order key of a triangle for pairing: its sorted vertices, its
+/// orientation relative to that order, its place in the concatenation.
+struct PairKey {
+    std::uint32_t a, b, c;  ///< a < b < c (or equal for repeated indices)
+    std::uint32_t odd;      ///< 1 when, smallest first, the other two descend
+    std::uint32_t order;    ///< global triangle index
+
+    bool operator<(const PairKey& o) const {
+        if (a != o.a) return a < o.a;
+        if (b != o.b) return b < o.b;
+        if (c != o.c) return c < o.c;
+        if (odd != o.odd) return odd < o.odd;
+        return order < o.order;
+    }
+    /// Same vertex set.
+    bool same_set(const PairKey& o) const { return a == o.a && b == o.b && c == o.c; }
+};
+
+/// The pairing key of triangle t at place `order`.
+inline PairKey pair_key(std::array<std::uint32_t, 3> t, std::uint32_t order) {
+    // Rotating the smallest index first keeps the orientation.
+    const auto m = std::min_element(t.begin(), t.end()) - t.begin();
+    std::rotate(t.begin(), t.begin() + m, t.end());
+    return {t[0], std::min(t[1], t[2]), std::max(t[1], t[2]), t[1] > t[2] ? 1u : 0u, order};
+}
+
+/// Cancels opposite pairs among the keyed triangles (order = index into
+/// gone; index order is the concatenation order), marking them in gone:
+/// per vertex set, the first min(even, odd) of each orientation. Returns
+/// the pair count. Used by the assembly and by the plane test's local
+/// mesh (reconstruct_planes.cpp), so both cancel alike.
+std::uint64_t cancel_pairs(std::vector<PairKey>& keys, std::vector<std::uint8_t>& gone);
 
 /// The slabs' triangles (slab_tris[k], k = 0 .. n, in global vertex ids:
 /// slice i's vertex v is the sum of the earlier slices' point counts plus

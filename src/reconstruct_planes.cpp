@@ -145,30 +145,14 @@ Point3 point_of(const PlaneSlices& ps, std::uint32_t g) {
 }
 
 /// Removes pairs of triangles with the same vertices in opposite
-/// orientations, as the assembly does (reconstruct_assemble.cpp, step 1:
-/// per vertex set, min(even, odd) pairs); the order of the rest is kept.
+/// orientations with the assembly's own rule (cancel_pairs); the order of
+/// the rest is kept.
 void cancel_twins(std::vector<Tri>& tris) {
-    // (smallest corner first, the other two ascending; odd orientation; index)
-    std::vector<std::pair<std::array<std::uint32_t, 4>, std::uint32_t>> keys;
-    for (std::uint32_t i = 0; i < tris.size(); ++i) {
-        Tri t = tris[i];
-        std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
-        keys.push_back({{t[0], std::min(t[1], t[2]), std::max(t[1], t[2]), t[1] > t[2] ? 1u : 0u}, i});
-    }
-    std::sort(keys.begin(), keys.end());
+    std::vector<PairKey> keys;
+    keys.reserve(tris.size());
+    for (std::uint32_t i = 0; i < tris.size(); ++i) keys.push_back(pair_key(tris[i], i));
     std::vector<std::uint8_t> gone(tris.size(), 0);
-    for (std::size_t i = 0; i < keys.size();) {
-        std::size_t j = i, mid = i;
-        auto same_set = [&](std::size_t k) {
-            return keys[k].first[0] == keys[i].first[0] && keys[k].first[1] == keys[i].first[1] &&
-                   keys[k].first[2] == keys[i].first[2];
-        };
-        while (j < keys.size() && same_set(j)) ++j;
-        while (mid < j && keys[mid].first[3] == 0) ++mid;
-        for (std::size_t k = 0; k < std::min(mid - i, j - mid); ++k)
-            gone[keys[i + k].second] = gone[keys[mid + k].second] = 1;
-        i = j;
-    }
+    (void)cancel_pairs(keys, gone);
     std::size_t w = 0;
     for (std::size_t i = 0; i < tris.size(); ++i)
         if (!gone[i]) tris[w++] = tris[i];
