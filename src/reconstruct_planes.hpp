@@ -20,6 +20,7 @@
 #pragma once
 
 #include <array>
+#include <cassert>
 #include <cstdint>
 #include <utility>
 #include <vector>
@@ -44,6 +45,21 @@ inline bool unite_calls(std::vector<std::uint32_t>& parent, std::uint32_t a, std
     parent[a < b ? b : a] = a < b ? a : b;
     return true;
 }
+
+/// The slices of the two slabs and where their global vertex ids start.
+struct PlaneSlices {
+    const PreparedSlice* s[3];  ///< lo, mid, hi (lo or hi may be null)
+    /// Which of the three slices holds global vertex g.
+    int slice_of(std::uint32_t g) const {
+        for (int k = 0; k < 3; ++k) {
+            if (!s[k]) continue;
+            const std::uint32_t n = static_cast<std::uint32_t>(s[k]->conforming.sub.points.size());
+            if (g >= s[k]->mesh_offset && g - s[k]->mesh_offset < n) return k;
+        }
+        assert(false && "vertex of no slice of the plane's slabs");
+        return 1;
+    }
+};
 
 /// One surfacing call as built: its contours, the mapping calls it stands
 /// for, its triangles (global vertex ids).
