@@ -38,6 +38,7 @@
 
 #include "bench_util.hpp"
 #include "voxel_route.hpp"
+#include "cmbg/allocator.hpp"
 #include "cmbg/compare.hpp"
 #include "cmbg/io.hpp"
 #include "cmbg/mesh_io.hpp"
@@ -155,7 +156,10 @@ bool load_case(const std::string& name, cmbg::Stack& out) {
 }
 
 /// Child: one reconstruction; prints "ok <figures>" or "fail <message>".
+/// The allocator is set as the cmbg program sets it (allocator.hpp) unless
+/// CMBG_BENCH_PLAIN_MALLOC is set (to measure what the setting buys).
 int run_child(const std::string& name, unsigned threads) {
+    if (!std::getenv("CMBG_BENCH_PLAIN_MALLOC")) (void)cmbg::tune_allocator_for_reconstruct();
     cmbg::Stack stack;
     if (!load_case(name, stack)) {
         std::printf("fail cannot load %s\n", name.c_str());
@@ -361,7 +365,10 @@ int main(int argc, char** argv) {
     if (getloadavg(load, 1) == 1)
         bench::row("reconstruct", "machine", static_cast<double>(sysconf(_SC_NPROCESSORS_ONLN)),
                    "load average (1 min) at start", load[0],
-                   "n = cores; wall figures need load < cores to mean anything");
+                   std::getenv("CMBG_BENCH_PLAIN_MALLOC")
+                       ? "n = cores; wall figures need load < cores to mean anything; default malloc"
+                       : "n = cores; wall figures need load < cores to mean anything; malloc as "
+                         "the cmbg program sets it (allocator.hpp)");
     std::vector<Run> syn;
     for (int i = 0; i < 3; ++i) {
         const SyntheticSize& sz = kSizes[i];

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "cli.hpp"
+#include "cmbg/allocator.hpp"
 
 namespace {
 
@@ -32,6 +33,7 @@ constexpr const char* kUsage =
 
 int main(int argc, char** argv) {
     using namespace cmbg::cli;
+    (void)cmbg::tune_allocator_for_reconstruct();  // a program's choice (allocator.hpp)
     if (argc < 2) {
         std::fputs(kUsage, stderr);
         return kExitUsage;
