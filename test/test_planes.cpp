@@ -133,6 +133,23 @@ Stack transformed(Stack st, double s, double d) {
     return st;
 }
 
+/// Reconstructs `st` at 1, 2 and 3 threads, runs `check` on each run's
+/// report, and checks that every run wrote the first run's mesh bytes.
+void same_at_thread_counts(const Stack& st,
+                           const std::function<void(const ReconstructReport&)>& check) {
+    std::vector<TriangleMesh> meshes;
+    for (unsigned t : {1u, 2u, 3u}) {
+        CAPTURE(t);
+        ReconstructOptions o;
+        o.threads = t;
+        const Result<Reconstruction> r = reconstruct(st, o);
+        REQUIRE_MESSAGE(r.ok(), r.error.to_string());
+        check(r.value.report);
+        meshes.push_back(r.value.mesh);
+    }
+    for (std::size_t k = 1; k < meshes.size(); ++k) CHECK(same_mesh(meshes[k], meshes[0]));
+}
+
 /// The screening rule of the hole group of one slab (the only one with
 /// `lower_side` contours only or upper ones only).
 ScreenRule hole_rule(const SlabReport& slab, bool lower_side) {
@@ -176,33 +193,14 @@ TEST_CASE("planes: a ridge of one slab across the other slab's cap is settled in
 }
 
 TEST_CASE("planes: the settled contact gives the same bytes for 1, 2 and 3 threads") {
-    std::vector<TriangleMesh> meshes;
-    for (unsigned t : {1u, 2u, 3u}) {
-        ReconstructOptions o;
-        o.threads = t;
-        const Result<Reconstruction> r = reconstruct(contact_stack(), o);
-        REQUIRE(r.ok());
-        meshes.push_back(r.value.mesh);
-    }
-    for (std::size_t k = 1; k < meshes.size(); ++k) {
-        CHECK(meshes[k].triangles == meshes[0].triangles);
-        REQUIRE(meshes[k].vertices.size() == meshes[0].vertices.size());
-        for (std::size_t v = 0; v < meshes[0].vertices.size(); ++v) {
-            CHECK(meshes[k].vertices[v].x == meshes[0].vertices[v].x);
-            CHECK(meshes[k].vertices[v].y == meshes[0].vertices[v].y);
-            CHECK(meshes[k].vertices[v].z == meshes[0].vertices[v].z);
-        }
-    }
+    same_at_thread_counts(contact_stack(), [](const ReconstructReport& rep) {
+        CHECK(rep.slabs[0].contact_pairs > 0);
+        CHECK(rep.mesh.is_valid_solid());
+    });
 }
 
 TEST_CASE("planes: two hole tubes closing onto one edge from both sides are settled") {
-    std::vector<TriangleMesh> meshes;
-    for (unsigned t : {1u, 2u, 3u}) {
-        ReconstructOptions o;
-        o.threads = t;
-        const Result<Reconstruction> r = reconstruct(touching_tubes_stack(), o);
-        REQUIRE_MESSAGE(r.ok(), r.error.to_string());
-        const ReconstructReport& rep = r.value.report;
+    same_at_thread_counts(touching_tubes_stack(), [](const ReconstructReport& rep) {
         REQUIRE(rep.slabs.size() == 4);
         // The mapping as designed: A along its parent by (iii) in both
         // slabs, B tiled by (ii) from both sides.
@@ -222,20 +220,11 @@ TEST_CASE("planes: two hole tubes closing onto one edge from both sides are sett
         CHECK(rep.mesh.nonmanifold_edges == 0);
         CHECK(rep.mesh.self_intersections.intersecting_pairs == 0);
         CHECK(rep.mesh.is_valid_solid());
-        meshes.push_back(r.value.mesh);
-    }
-    CHECK(same_mesh(meshes[1], meshes[0]));
-    CHECK(same_mesh(meshes[2], meshes[0]));
+    });
 }
 
 TEST_CASE("planes: an edge split onto copies is a contact, and a plane changed by a rebuild above is settled again") {
-    std::vector<TriangleMesh> meshes;
-    for (unsigned t : {1u, 2u, 3u}) {
-        ReconstructOptions o;
-        o.threads = t;
-        const Result<Reconstruction> r = reconstruct(cascade_stack(), o);
-        REQUIRE_MESSAGE(r.ok(), r.error.to_string());
-        const ReconstructReport& rep = r.value.report;
+    same_at_thread_counts(cascade_stack(), [](const ReconstructReport& rep) {
         REQUIRE(rep.slabs.size() == 6);
         // Plane 1 as built: the two tubes on one edge, found.
         CHECK(rep.slabs[1].contact_edges == 1);
@@ -248,10 +237,7 @@ TEST_CASE("planes: an edge split onto copies is a contact, and a plane changed b
         CHECK(rep.mesh.nonmanifold_edges == 0);
         CHECK(rep.mesh.self_intersections.intersecting_pairs == 0);
         CHECK(rep.mesh.is_valid_solid());
-        meshes.push_back(r.value.mesh);
-    }
-    CHECK(same_mesh(meshes[1], meshes[0]));
-    CHECK(same_mesh(meshes[2], meshes[0]));
+    });
 }
 
 TEST_CASE("planes: without a contact every call stays as the mapping made it") {
@@ -314,21 +300,11 @@ TEST_CASE("planes: the contact stacks at 2^60 and 2^-60 give the same triangles"
 TEST_CASE("planes: the contact stacks moved by 1e9 are valid solids, the same for 1, 2, 3 threads") {
     constexpr double kOffset = 1e9;
     const std::function<Stack()> stacks[] = {contact_stack, touching_tubes_stack};
-    for (const auto& make : stacks) {
-        std::vector<Result<Reconstruction>> runs;
-        for (unsigned t : {1u, 2u, 3u}) {
-            ReconstructOptions o;
-            o.threads = t;
-            runs.push_back(reconstruct(transformed(make(), 1.0, kOffset), o));
-        }
-        // Measured: both are valid solids there, settled as unmoved (the
-        // tubes stack's stuck edge is found and the plane united).
-        for (const Result<Reconstruction>& r : runs) {
-            REQUIRE_MESSAGE(r.ok(), r.error.to_string());
-            CHECK(r.value.report.mesh.is_valid_solid());
-            CHECK(same_mesh(r.value.mesh, runs[0].value.mesh));
-        }
-    }
+    // Measured: both are valid solids there, settled as unmoved (the
+    // tubes stack's stuck edge is found and the plane united).
+    for (const auto& make : stacks)
+        same_at_thread_counts(transformed(make(), 1.0, kOffset),
+                              [](const ReconstructReport& rep) { CHECK(rep.mesh.is_valid_solid()); });
 }
 
 }  // TEST_SUITE
