@@ -71,11 +71,17 @@ void append(std::vector<Tri>& out, Tri t, bool reverse) {
     out.push_back(t);
 }
 
+/// The key of (lower contour a, upper contour b) in SlabScratch::overlap.
+std::uint64_t overlap_key(std::uint32_t a, std::uint32_t b) {
+    return (static_cast<std::uint64_t>(a) << 32) | b;
+}
+
 /// Do the filled regions of lower contour a and upper contour b overlap in
-/// projection (area > 0)? Memoised per slab.
+/// projection (area > 0)? Memoised per slab (the mapping's own overlap
+/// areas seed it where they are the same question).
 bool regions_overlap(const PreparedSlice* lo, const PreparedSlice* hi, std::uint32_t a,
                      std::uint32_t b, SlabScratch& scratch) {
-    const std::uint64_t key = (static_cast<std::uint64_t>(a) << 32) | b;
+    const std::uint64_t key = overlap_key(a, b);
     const auto it = scratch.overlap.find(key);
     if (it != scratch.overlap.end()) return it->second;
     PolygonWithHoles pa, pb;
@@ -399,9 +405,13 @@ Error run_slab(const PreparedSlice* lo, const PreparedSlice* hi, int lower_index
     if (!lo) lr.forest = &empty_forest;
     if (!hi) ur.forest = &empty_forest;
     std::vector<OverlapTrace>* asked = trace ? &trace->overlaps : nullptr;
-    auto overlap = [lo, hi, asked](std::uint32_t a, std::uint32_t b) {
+    auto overlap = [lo, hi, asked, &scratch](std::uint32_t a, std::uint32_t b) {
         const double v = overlap_area(lo->polygons[a], hi->polygons[b]);
         if (asked) asked->push_back({a, b, v, {}});  // trace only
+        // Without holes both are the filled rings that count_bridges asks
+        // about (regions_overlap): the same clipper call, so its answer too.
+        if (lo->polygons[a].holes.empty() && hi->polygons[b].holes.empty())
+            scratch.overlap.emplace(overlap_key(a, b), v > 0.0);
         return v;
     };
     MappingOptions mo;
