@@ -166,18 +166,21 @@ template <class Codec>
 struct BandBuffers {
     std::vector<Box3> boxes;
     std::vector<CellBox> cells;
+    std::vector<PairTriangle> tris;  ///< the pair test's view of each band triangle
     std::vector<typename Codec::Entry> entries, tmp;
 
     /// Room for nt triangles and ne entries.
     void reserve(std::size_t nt, std::size_t ne) {
         boxes.reserve(nt);
         cells.reserve(nt);
+        tris.reserve(nt);
         entries.reserve(ne);
         tmp.reserve(ne);
     }
     /// Bytes held.
     std::size_t bytes() const {
         return boxes.capacity() * sizeof(Box3) + cells.capacity() * sizeof(CellBox) +
+               tris.capacity() * sizeof(PairTriangle) +
                (entries.capacity() + tmp.capacity()) * sizeof(typename Codec::Entry);
     }
 };
@@ -186,8 +189,7 @@ struct BandBuffers {
 /// (which starts and ends at run boundaries) whose lowest common cell is
 /// the run's, counting into rep.
 template <class Codec>
-void test_cells(const TriangleMesh& mesh, const Grid& grid, const Band& band, const Codec& codec,
-                const BandBuffers<Codec>& buf, std::size_t lo, std::size_t hi, SelfIntersectionReport& rep) {
+void test_cells(const Grid& grid, const Band& band, const Codec& codec, const BandBuffers<Codec>& buf, std::size_t lo, std::size_t hi, SelfIntersectionReport& rep) {
     const auto& entries = buf.entries;
     const int ax = grid.a, bx = grid.b, kx = grid.band;
     const std::uint64_t layers = static_cast<std::uint64_t>(band.k1 - band.k0);
@@ -209,8 +211,7 @@ void test_cells(const TriangleMesh& mesh, const Grid& grid, const Band& band, co
             const Box3& bt = buf.boxes[lt];
             const CellBox& ct = buf.cells[lt];
             const std::uint32_t t = band.tris[lt];
-            Point3 pt[3];
-            bool loaded = false;  // pt, once a pair of t is tested
+            const PairTriangle& pt = buf.tris[lt];
             for (std::size_t y = x + 1; y < end; ++y) {
                 const std::uint32_t lu = codec.tri(entries[y]);
                 const Box3& bu = buf.boxes[lu];
@@ -225,14 +226,8 @@ void test_cells(const TriangleMesh& mesh, const Grid& grid, const Band& band, co
                     std::max(ct.lo[bx], cu.lo[bx]) != rb)
                     continue;
                 ++rep.candidate_pairs;
-                if (!loaded) {
-                    for (int i = 0; i < 3; ++i) pt[i] = mesh.vertices[mesh.triangles[t][i]];
-                    loaded = true;
-                }
+                if (!pair_intersect(pt, buf.tris[lu])) continue;
                 const std::uint32_t u = band.tris[lu];
-                const Point3 pu[3] = {mesh.vertices[mesh.triangles[u][0]], mesh.vertices[mesh.triangles[u][1]],
-                                      mesh.vertices[mesh.triangles[u][2]]};
-                if (!detail::corners_intersect(pt, pu)) continue;
                 ++rep.intersecting_pairs;
                 rep.first_pairs.emplace_back(std::min(t, u), std::max(t, u));
                 if (rep.first_pairs.size() >= kPairBuffer) trim_pairs(rep.first_pairs);
@@ -254,14 +249,17 @@ void test_band(const TriangleMesh& mesh, const Grid& grid, const Band& band, con
     const std::size_t parts = band.ne >= kMinEntriesPerBlock ? std::min<std::size_t>(threads, band.nt) : 1;
     buf.boxes.resize(band.nt);
     buf.cells.resize(band.nt);
+    buf.tris.resize(band.nt);
     buf.entries.resize(band.ne);
     std::vector<std::size_t> at(parts + 1, 0);
     run_ranges(parts, static_cast<unsigned>(parts), [&](std::size_t plo, std::size_t phi) {
         for (std::size_t p = plo; p < phi; ++p) {
             std::size_t count = 0;
             for (std::size_t x = band.nt * p / parts; x < band.nt * (p + 1) / parts; ++x) {
+                const auto& tri = mesh.triangles[band.tris[x]];
                 buf.boxes[x] = box_of(mesh, band.tris[x]);
                 buf.cells[x] = grid.cells(buf.boxes[x]);
+                buf.tris[x] = make_pair_triangle(mesh.vertices[tri[0]], mesh.vertices[tri[1]], mesh.vertices[tri[2]]);
                 count += band.entries_of(grid, buf.cells[x]);
             }
             at[p + 1] = count;
@@ -299,7 +297,7 @@ void test_band(const TriangleMesh& mesh, const Grid& grid, const Band& band, con
     }
     std::vector<SelfIntersectionReport> part(blocks);
     parallel_for(blocks, threads, [&](std::size_t k) {
-        test_cells(mesh, grid, band, codec, buf, cut[k], cut[k + 1], part[k]);
+        test_cells(grid, band, codec, buf, cut[k], cut[k + 1], part[k]);
     });
     for (const SelfIntersectionReport& p : part) merge_report(rep, p);
 }

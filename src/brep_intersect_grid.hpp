@@ -1,12 +1,15 @@
 // brep_intersect_grid.hpp — the grid and the bands of the self-intersection
 // test (not installed): the pieces shared by brep_intersect_plan.cpp, which
 // fixes the grid and cuts its cell layers into bands, and brep_intersect.cpp,
-// which sorts each band's (cell, triangle) entries and tests the pairs.
+// which sorts each band's (cell, triangle) entries and tests the pairs; and
+// the pair test's view of a triangle (brep_intersect_pair.cpp), made once
+// per triangle and band instead of once per candidate pair.
 #pragma once
 
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 #include "brep_internal.hpp"
@@ -100,5 +103,35 @@ struct GridPlan {
 /// held and the lists' bytes in stats. The same plan for any thread count.
 [[nodiscard]] GridPlan plan_grid(const TriangleMesh& mesh, unsigned threads, std::size_t band_entries,
                                  SelfIntersectionStats& stats);
+
+/// A triangle as the pair test reads it: its corners and its plane, for a
+/// filtered orient3d(p0, p1, p2, d) against many points d (plane_side).
+struct PairTriangle {
+    Point3 p[3];
+    double n[3];     ///< (p1 - p0) x (p2 - p0), rounded: the minors of rows p1 - p0, p2 - p0
+    double perm[3];  ///< per minor, the sum of its two products' magnitudes (the filter's permanent)
+    std::uint64_t xkey[3];  ///< coord_key of each corner's x
+    bool nan = false;       ///< some coordinate is a NaN (then y and z are compared by coord_key too)
+};
+
+/// An integer equal for two coordinates iff they are the same in the sense
+/// of point_same (-0 == +0; a NaN equals only the same NaN bits): the bits,
+/// with both zeros folded to 0.
+inline std::uint64_t coord_key(double x) {
+    if (x == 0.0) return 0;
+    std::uint64_t u;
+    std::memcpy(&u, &x, sizeof u);
+    return u;
+}
+
+/// The PairTriangle of corners a, b, c.
+[[nodiscard]] PairTriangle make_pair_triangle(const Point3& a, const Point3& b, const Point3& c);
+
+/// orient3d(t.p[0], t.p[1], t.p[2], d) as an int (the same sign, exactly):
+/// a filter with the cached minors, else the full predicate.
+[[nodiscard]] int plane_side(const PairTriangle& t, const Point3& d);
+
+/// The exact pair test (detail::corners_intersect) on prepared triangles.
+[[nodiscard]] bool pair_intersect(const PairTriangle& t, const PairTriangle& u);
 
 }  // namespace cmbg::detail::selfx

@@ -25,27 +25,33 @@
 //   - three shared corners: the same triangle twice, which counts.
 // The straightforward version of the same cases is
 // test/oracle/brep_intersect_reference.cpp; the tests compare the two.
+//
+// Speed (the same answers): the grid prepares each triangle once per band
+// (selfx::PairTriangle: corners and rounded plane minors), so a sign
+// against a triangle's plane is a filtered dot product (plane_side):
+// orient3d(p0, p1, p2, d) = det[p0 - d; p1 - p0; p2 - p0], expanded along
+// its first row, is a sum of three terms (difference) x (difference x
+// difference - difference x difference), summed left to right, each
+// difference one rounded subtraction of two input coordinates: exactly the
+// evaluation shape of orient3d's filter (Shewchuk's, with its rows
+// translated to d), so the same forward error bound kOrient3dBound times
+// the same-shaped permanent, and the same underflow guard (mass 1 + the
+// multipliers' magnitudes), certify its sign; otherwise the full predicate
+// decides. The shared-edge test uses it too (a, b, p is T's corners in
+// some order, so orient(a, b, p, q) = +-plane_side(T, q)). The nine corner
+// comparisons start with a mask of equal x keys (selfx::coord_key: integers
+// equal iff the coordinates are the same in the sense of point_same).
 #include <algorithm>
 #include <cmath>
 #include <utility>
 
+#include "brep_intersect_grid.hpp"
 #include "brep_internal.hpp"
 #include "cmbg/brep.hpp"
 #include "cmbg/predicates.hpp"
 
 namespace cmbg {
 namespace {
-
-/// Whether two coordinates are equal in the sense of detail::point_same
-/// (-0 == +0; a NaN equals only the same NaN bits).
-bool same_coord(double a, double b) {
-    return a == b || (a != a && detail::ordered_bits(a) == detail::ordered_bits(b));
-}
-
-/// Whether a and b are the same point (detail::point_same, cheaper).
-bool same_point(const Point3& a, const Point3& b) {
-    return same_coord(a.x, b.x) && same_coord(a.y, b.y) && same_coord(a.z, b.z);
-}
 
 /// Whether a, b, c, d share one coordinate (lie in a plane x, y or z = const),
 /// which makes orient3d(a, b, c, d) exactly zero.
@@ -164,57 +170,158 @@ bool coplanar_fans_meet(const Point3& v3, const Point3& a3, const Point3& b3, co
            in_sector(v, c, d, b);
 }
 
+/// The corners i and j of mask bit k = 3 i + j.
+constexpr int kRow[9] = {0, 0, 0, 1, 1, 1, 2, 2, 2}, kColumn[9] = {0, 1, 2, 0, 1, 2, 0, 1, 2};
+
+/// Bit 3 i + j set when t.p[i] and u.p[j] are the same point (point_same):
+/// equal x keys first, then y and z.
+unsigned shared_mask(const detail::selfx::PairTriangle& t, const detail::selfx::PairTriangle& u) {
+    // Written out: compilers keep the double loop rolled.
+    const std::uint64_t t0 = t.xkey[0], t1 = t.xkey[1], t2 = t.xkey[2];
+    const std::uint64_t u0 = u.xkey[0], u1 = u.xkey[1], u2 = u.xkey[2];
+    unsigned m = static_cast<unsigned>(t0 == u0) | static_cast<unsigned>(t0 == u1) << 1 |
+                 static_cast<unsigned>(t0 == u2) << 2 | static_cast<unsigned>(t1 == u0) << 3 |
+                 static_cast<unsigned>(t1 == u1) << 4 | static_cast<unsigned>(t1 == u2) << 5 |
+                 static_cast<unsigned>(t2 == u0) << 6 | static_cast<unsigned>(t2 == u1) << 7 |
+                 static_cast<unsigned>(t2 == u2) << 8;
+    using detail::selfx::coord_key;
+    const bool nan = t.nan || u.nan;  // without NaNs, == is point_same's equality
+    for (unsigned bits = m; bits != 0; bits &= bits - 1) {
+        const int k = __builtin_ctz(bits);
+        const Point3 &a = t.p[kRow[k]], &b = u.p[kColumn[k]];
+        const bool same = nan ? coord_key(a.y) == coord_key(b.y) && coord_key(a.z) == coord_key(b.z)
+                              : a.y == b.y && a.z == b.z;
+        if (!same) m &= ~(1u << k);
+    }
+    return m;
+}
+
 }  // namespace
 
-namespace detail {
+namespace detail::selfx {
 
-bool corners_intersect(const Point3 (&t)[3], const Point3 (&u)[3]) {
-    int shared = 0, ti[3] = {-1, -1, -1}, uj[3] = {-1, -1, -1};
-    bool t_shared[3] = {false, false, false}, u_shared[3] = {false, false, false};
-    for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j)
-            if (same_point(t[i], u[j])) {
-                ti[shared] = i;
-                uj[shared] = j;
-                t_shared[i] = u_shared[j] = true;
-                ++shared;
-            }
-    if (shared >= 3) return true;
-    if (shared == 2) {
-        const Point3& a = t[ti[0]];
-        const Point3& b = t[ti[1]];
-        const Point3& p = t[3 - ti[0] - ti[1]];
-        const Point3& q = u[3 - uj[0] - uj[1]];
-        if (orient(a, b, p, q) != 0) return false;
-        const int d = good_projection(a, b, p);
-        return orient2d(project(a, d), project(b, d), project(p, d)) ==
-               orient2d(project(a, d), project(b, d), project(q, d));
-    }
+PairTriangle make_pair_triangle(const Point3& a, const Point3& b, const Point3& c) {
+    PairTriangle t;
+    t.p[0] = a;
+    t.p[1] = b;
+    t.p[2] = c;
+    const double e1x = b.x - a.x, e1y = b.y - a.y, e1z = b.z - a.z;
+    const double e2x = c.x - a.x, e2y = c.y - a.y, e2z = c.z - a.z;
+    const double yz = e1y * e2z, zy = e1z * e2y;
+    const double zx = e1z * e2x, xz = e1x * e2z;
+    const double xy = e1x * e2y, yx = e1y * e2x;
+    t.n[0] = yz - zy;
+    t.n[1] = zx - xz;
+    t.n[2] = xy - yx;
+    t.perm[0] = std::fabs(yz) + std::fabs(zy);
+    t.perm[1] = std::fabs(zx) + std::fabs(xz);
+    t.perm[2] = std::fabs(xy) + std::fabs(yx);
+    t.xkey[0] = coord_key(a.x);
+    t.xkey[1] = coord_key(b.x);
+    t.xkey[2] = coord_key(c.x);
+    for (const Point3* q : {&a, &b, &c}) t.nan = t.nan || q->x != q->x || q->y != q->y || q->z != q->z;
+    return t;
+}
+
+namespace {
+
+/// plane_side when the filter cannot tell: the full predicate (kept out of
+/// line, so that the filter inlines small).
+[[gnu::noinline]] int plane_side_exact(const PairTriangle& t, const Point3& d) {
+    return orient(t.p[0], t.p[1], t.p[2], d);
+}
+
+/// plane_side, inlined into the pair test.
+inline int side(const PairTriangle& t, const Point3& d) {
+    const double wx = t.p[0].x - d.x, wy = t.p[0].y - d.y, wz = t.p[0].z - d.z;
+    const double det = wx * t.n[0] + wy * t.n[1] + wz * t.n[2];
+    const double ax = std::fabs(wx), ay = std::fabs(wy), az = std::fabs(wz);
+    const double permanent = t.perm[0] * ax + t.perm[1] * ay + t.perm[2] * az;
+    Sign s;
+    // Underflow as in orient3d: 3 final products, 6 minor products times
+    // their multiplier's magnitude.
+    if (detail::filter_sign(det, permanent, detail::kOrient3dBound, 1.0 + (ax + ay + az), s)) return to_int(s);
+    return plane_side_exact(t, d);
+}
+
+/// Corner i + 1 and i + 2 (mod 3).
+constexpr int kNext[3] = {1, 2, 0}, kPrev[3] = {2, 0, 1};
+
+/// The pair test with one shared corner t[i] = u[j] (T = (v, a, b), U = (v,
+/// c, d)), su_c and su_d the signs of c and d against T's plane, not both
+/// strictly on one side.
+[[gnu::noinline]] bool shared_corner_meet(const PairTriangle& tt, const PairTriangle& uu, int i, int j, int su_c,
+                                          int su_d) {
+    const Point3(&t)[3] = tt.p;
+    const Point3(&u)[3] = uu.p;
+    const int a = kNext[i], b = kPrev[i], c = kNext[j], d = kPrev[j];
+    const int st_a = side(uu, t[a]), st_b = side(uu, t[b]);
+    if (st_a != 0 && st_a == st_b) return false;
+    if (st_a == 0 && st_b == 0)  // T lies in U's plane: coplanar
+        return coplanar_fans_meet(t[i], t[a], t[b], u[c], u[d], good_projection(t[0], t[1], t[2]));
+    return segment_meets_triangle(t[a], t[b], u, st_a, st_b) || segment_meets_triangle(u[c], u[d], t, su_c, su_d);
+}
+
+/// The pair test with a shared edge t[i0] t[i1] = u[j0] u[j1] and the other
+/// corners coplanar: they meet beyond it iff p and q lie on one side of it.
+[[gnu::noinline]] bool shared_edge_meet(const PairTriangle& tt, const PairTriangle& uu, int i0, int i1, int j0,
+                                        int j1) {
+    const Point3& a = tt.p[i0];
+    const Point3& b = tt.p[i1];
+    const Point3& p = tt.p[3 - i0 - i1];
+    const Point3& q = uu.p[3 - j0 - j1];
+    const int d = good_projection(a, b, p);
+    return orient2d(project(a, d), project(b, d), project(p, d)) == orient2d(project(a, d), project(b, d), project(q, d));
+}
+
+/// The pair test without shared corners.
+[[gnu::noinline]] bool separate_corners_meet(const PairTriangle& tt, const PairTriangle& uu) {
+    const Point3(&t)[3] = tt.p;
+    const Point3(&u)[3] = uu.p;
     // Signs of U's corners against T's plane (su) and of T's against U's (st).
     int su[3], st[3];
-    for (int j = 0; j < 3; ++j) su[j] = u_shared[j] ? 0 : orient(t[0], t[1], t[2], u[j]);
-    if (shared == 1) {
-        const int i = ti[0], j = uj[0];
-        const int c = (j + 1) % 3, d = (j + 2) % 3;
-        if (su[c] != 0 && su[c] == su[d]) return false;
-        for (int k = 0; k < 3; ++k) st[k] = t_shared[k] ? 0 : orient(u[0], u[1], u[2], t[k]);
-        const int a = (i + 1) % 3, b = (i + 2) % 3;
-        if (st[a] != 0 && st[a] == st[b]) return false;
-        if (st[a] == 0 && st[b] == 0)  // T lies in U's plane: coplanar
-            return coplanar_fans_meet(t[i], t[a], t[b], u[c], u[d], good_projection(t[0], t[1], t[2]));
-        return segment_meets_triangle(t[a], t[b], u, st[a], st[b]) ||
-               segment_meets_triangle(u[c], u[d], t, su[c], su[d]);
-    }
+    for (int j = 0; j < 3; ++j) su[j] = side(tt, u[j]);
     if (one_side(su)) return false;
-    for (int k = 0; k < 3; ++k) st[k] = orient(u[0], u[1], u[2], t[k]);
+    for (int k = 0; k < 3; ++k) st[k] = side(uu, t[k]);
     if (one_side(st)) return false;
     if (st[0] == 0 && st[1] == 0 && st[2] == 0)
         return coplanar_triangles_meet(t, u, good_projection(u[0], u[1], u[2]));
     for (int k = 0; k < 3; ++k) {
-        if (segment_meets_triangle(t[k], t[(k + 1) % 3], u, st[k], st[(k + 1) % 3])) return true;
-        if (segment_meets_triangle(u[k], u[(k + 1) % 3], t, su[k], su[(k + 1) % 3])) return true;
+        if (segment_meets_triangle(t[k], t[kNext[k]], u, st[k], st[kNext[k]])) return true;
+        if (segment_meets_triangle(u[k], u[kNext[k]], t, su[k], su[kNext[k]])) return true;
     }
     return false;
+}
+
+}  // namespace
+
+int plane_side(const PairTriangle& t, const Point3& d) { return side(t, d); }
+
+bool pair_intersect(const PairTriangle& tt, const PairTriangle& uu) {
+    const unsigned m = shared_mask(tt, uu);  // bits (i, j) ascending
+    if (m == 0) return separate_corners_meet(tt, uu);
+    const int k0 = __builtin_ctz(m);
+    const unsigned rest = m & (m - 1);
+    if (rest == 0) {  // one shared corner: the cheap exit first
+        const int i = kRow[k0], j = kColumn[k0];
+        const int su_c = side(tt, uu.p[kNext[j]]), su_d = side(tt, uu.p[kPrev[j]]);
+        if (su_c != 0 && su_c == su_d) return false;
+        return shared_corner_meet(tt, uu, i, j, su_c, su_d);
+    }
+    if ((rest & (rest - 1)) != 0) return true;  // the same triangle twice
+    const int k1 = __builtin_ctz(rest);
+    const int j0 = kColumn[k0], j1 = kColumn[k1];
+    if (side(tt, uu.p[3 - j0 - j1]) != 0) return false;  // = +-orient(a, b, p, q)
+    return shared_edge_meet(tt, uu, kRow[k0], kRow[k1], j0, j1);
+}
+
+}  // namespace detail::selfx
+
+namespace detail {
+
+bool corners_intersect(const Point3 (&t)[3], const Point3 (&u)[3]) {
+    return selfx::pair_intersect(selfx::make_pair_triangle(t[0], t[1], t[2]),
+                                 selfx::make_pair_triangle(u[0], u[1], u[2]));
 }
 
 }  // namespace detail
