@@ -59,6 +59,24 @@ std::uint32_t target(const TriangleMesh& m, std::uint32_t h) {
 }
 /// Upper endpoint of halfedge h.
 std::uint32_t upper(const TriangleMesh& m, std::uint32_t h) { return std::max(source(m, h), target(m, h)); }
+/// Buckets of at most this many keys are insertion-sorted.
+constexpr std::size_t kInsertionSortMax = 24;
+
+/// Sorts v ascending: insertion sort when short (the common case: a few
+/// edges per vertex), std::sort otherwise.
+void sort_small(std::vector<std::uint64_t>& v) {
+    if (v.size() > kInsertionSortMax) {
+        std::sort(v.begin(), v.end());
+        return;
+    }
+    for (std::size_t i = 1; i < v.size(); ++i) {
+        const std::uint64_t x = v[i];
+        std::size_t j = i;
+        for (; j > 0 && v[j - 1] > x; --j) v[j] = v[j - 1];
+        v[j] = x;
+    }
+}
+
 /// Per face: kInRange, kUsable, kDegenerate.
 std::vector<std::uint8_t> face_flags(const TriangleMesh& mesh, unsigned threads) {
     std::vector<std::uint8_t> flags(mesh.triangles.size(), 0);
@@ -105,18 +123,22 @@ EdgeGroups group_edges(const TriangleMesh& mesh, const std::vector<std::uint8_t>
                 g.halfedges[fill[std::min(t[i], t[i == 2 ? 0 : i + 1])]++] = 3 * f + i;
         }
     }
-    // Each bucket by (upper endpoint, halfedge); a byte marks each edge's first halfedge.
+    // Each bucket by (upper endpoint, halfedge), as keys upper << 32 | h
+    // (upper read once per halfedge); a byte marks each edge's first halfedge.
     std::vector<std::uint8_t> first(g.halfedges.size(), 0);
     run_ranges(nv, threads, [&](std::size_t lo, std::size_t hi) {
+        std::vector<std::uint64_t> keys;
         for (std::size_t v = lo; v < hi; ++v) {
-            const auto b = g.halfedges.begin() + bucket[v], e = g.halfedges.begin() + bucket[v + 1];
-            std::sort(b, e, [&](std::uint32_t x, std::uint32_t y) {
-                const std::uint32_t ux = upper(mesh, x), uy = upper(mesh, y);
-                return ux != uy ? ux < uy : x < y;
-            });
-            for (auto it = b; it != e; ++it)
-                first[static_cast<std::size_t>(it - g.halfedges.begin())] =
-                    it == b || upper(mesh, *it) != upper(mesh, *(it - 1));
+            const std::uint32_t b = bucket[v], e = bucket[v + 1];
+            keys.clear();
+            for (std::uint32_t k = b; k < e; ++k)
+                keys.push_back(std::uint64_t{upper(mesh, g.halfedges[k])} << 32 | g.halfedges[k]);
+            sort_small(keys);
+            for (std::uint32_t k = b; k < e; ++k) {
+                const std::uint64_t key = keys[k - b];
+                g.halfedges[k] = static_cast<std::uint32_t>(key);
+                first[k] = k == b || (key >> 32) != (keys[k - b - 1] >> 32);
+            }
         }
     });
     for (std::uint32_t k = 0; k < first.size(); ++k)
@@ -179,16 +201,15 @@ std::uint32_t count_coincident(const TriangleMesh& mesh, unsigned threads) {
 /// Whether the corners star[b .. e) of vertex v form more than one fan
 /// (scratch: reused buffers).
 bool is_pinched(const TriangleMesh& mesh, const std::uint32_t* star, std::uint32_t d,
-                std::vector<std::pair<std::uint32_t, std::uint32_t>>& near,
-                std::vector<std::uint32_t>& parent) {
+                std::vector<std::uint64_t>& near, std::vector<std::uint32_t>& parent) {
     if (d < 2) return false;
-    near.clear();
+    near.clear();  // (neighbour, corner) as neighbour << 32 | corner
     for (std::uint32_t j = 0; j < d; ++j) {
         const std::uint32_t c = star[j];
-        near.emplace_back(target(mesh, c), j);
-        near.emplace_back(source(mesh, c % 3 == 0 ? c + 2 : c - 1), j);  // previous halfedge's start
+        near.push_back(std::uint64_t{target(mesh, c)} << 32 | j);
+        near.push_back(std::uint64_t{source(mesh, c % 3 == 0 ? c + 2 : c - 1)} << 32 | j);  // previous halfedge's start
     }
-    std::sort(near.begin(), near.end());
+    sort_small(near);
     parent.resize(d);
     for (std::uint32_t j = 0; j < d; ++j) parent[j] = j;
     auto find = [&parent](std::uint32_t x) {
@@ -197,8 +218,8 @@ bool is_pinched(const TriangleMesh& mesh, const std::uint32_t* star, std::uint32
     };
     std::uint32_t fans = d;
     for (std::size_t k = 1; k < near.size(); ++k) {
-        if (near[k].first != near[k - 1].first) continue;
-        const std::uint32_t a = find(near[k - 1].second), b = find(near[k].second);
+        if ((near[k] >> 32) != (near[k - 1] >> 32)) continue;
+        const std::uint32_t a = find(static_cast<std::uint32_t>(near[k - 1])), b = find(static_cast<std::uint32_t>(near[k]));
         if (a == b) continue;
         parent[std::max(a, b)] = std::min(a, b);
         --fans;
@@ -391,7 +412,7 @@ MeshReport check_topology(const TriangleMesh& mesh, unsigned threads, TopologyDe
         std::vector<std::vector<std::uint32_t>> first(parts), all(defects ? parts : 0);
         std::vector<std::uint32_t> count(parts, 0);
         run_ranges(parts, static_cast<unsigned>(parts), [&](std::size_t plo, std::size_t phi) {
-            std::vector<std::pair<std::uint32_t, std::uint32_t>> near;
+            std::vector<std::uint64_t> near;
             std::vector<std::uint32_t> parent;
             for (std::size_t p = plo; p < phi; ++p)
                 for (std::size_t v = nv * p / parts; v < nv * (p + 1) / parts; ++v) {
@@ -423,10 +444,18 @@ MeshReport check_topology(const TriangleMesh& mesh, unsigned threads, TopologyDe
             for (std::size_t p = plo; p < phi; ++p)
                 for (std::size_t v = nv * p / parts; v < nv * (p + 1) / parts; ++v) {
                     scratch.clear();
-                    for (std::uint32_t k = star_begin[v]; k < star_begin[v + 1]; ++k)
+                    const std::uint32_t b = star_begin[v], e = star_begin[v + 1];
+                    bool one = true;  // the common case: every corner in one component
+                    for (std::uint32_t k = b; k < e; ++k) {
                         scratch.push_back(comp_of_face[star[k] / 3]);
-                    std::sort(scratch.begin(), scratch.end());
-                    scratch.erase(std::unique(scratch.begin(), scratch.end()), scratch.end());
+                        one = one && scratch.back() == scratch.front();
+                    }
+                    if (!one) {
+                        std::sort(scratch.begin(), scratch.end());
+                        scratch.erase(std::unique(scratch.begin(), scratch.end()), scratch.end());
+                    } else if (!scratch.empty()) {
+                        scratch.resize(1);
+                    }
                     for (std::uint32_t c : scratch) {
                         ++vertices[p][c];
                         if (vertex_pinched[v]) ++pinched[p][c];
