@@ -4,6 +4,9 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <map>
+#include <memory>
+#include <mutex>
 #include <unordered_map>
 #include <vector>
 
@@ -14,6 +17,45 @@
 
 namespace cmbg::detail {
 
+/// A call's contours of one slice, triangulated, as BG's SliceTriangulation,
+/// with the slice vertex id of every local vertex (make_side).
+struct CallSide {
+    SliceTriangulation tri;
+    std::vector<std::uint32_t> global;  ///< local vertex -> slice vertex id
+};
+
+/// The call sides that the slabs of one slice built, by contour list: the
+/// two slabs at a slice often triangulate the same subset of it (femur at
+/// 500 planes: half the subsets are the whole slice), and a slab that
+/// settles rebuilds its calls. A side depends only on the slice and the
+/// list (make_side is deterministic), so whichever thread builds it first,
+/// every caller gets the same side. The key is the list itself (exact
+/// comparison: no hash, no collisions). Thread-safe: slabs x - 1 and x
+/// ask concurrently; a side is built outside the lock, and when two threads
+/// built the same side the first one kept wins (the other is equal).
+/// Lives as long as its PreparedSlice (the stream drops slices as it goes).
+class SideCache {
+public:
+    SideCache() = default;
+    /// Moves (of a PreparedSlice, while no slab uses it) take the sides, not the lock.
+    SideCache(SideCache&& o) noexcept : sides_(std::move(o.sides_)) {}
+    SideCache& operator=(SideCache&& o) noexcept {
+        sides_ = std::move(o.sides_);
+        return *this;
+    }
+    /// The side kept for contours, or null.
+    [[nodiscard]] std::shared_ptr<const CallSide> find(const std::vector<std::uint32_t>& contours) const;
+    /// Keeps side for contours unless a side is kept already; returns the kept one.
+    std::shared_ptr<const CallSide> keep(const std::vector<std::uint32_t>& contours,
+                                         std::shared_ptr<const CallSide> side);
+    /// How many sides are kept.
+    [[nodiscard]] std::size_t size() const;
+
+private:
+    mutable std::mutex mu_;
+    std::map<std::vector<std::uint32_t>, std::shared_ptr<const CallSide>> sides_;
+};
+
 /// Everything computed once per slice and shared by the two slabs at it.
 struct PreparedSlice {
     const Slice* slice = nullptr;
@@ -22,7 +64,23 @@ struct PreparedSlice {
     SliceRegions regions;                    ///< areas and boxes for the mapping groups
     ConformingSlice conforming;              ///< Steiner points and the slice DT
     std::uint32_t mesh_offset = 0;           ///< mesh id of the slice's vertex 0
+    /// Subset triangulations built for the slabs (side_of, reconstruct_slab.cpp);
+    /// mutable: filled through the const slices the slabs see (it locks itself).
+    mutable SideCache sides;
 };
+
+/// Subset DT of the listed contours of cs, compacted to local ids (ring
+/// vertices of the contours in list order, then their interior points).
+/// local_of is a scratch array over the slice's vertices, all kNone on entry
+/// and on exit. Always builds (reconstruct_slab.cpp).
+[[nodiscard]] CallSide make_side(const ConformingSlice& cs, const std::vector<std::uint32_t>& contours,
+                                 std::vector<std::uint32_t>& local_of);
+
+/// make_side(s.conforming, contours, local_of), kept in s.sides (built
+/// only when not kept yet).
+[[nodiscard]] std::shared_ptr<const CallSide> side_of(const PreparedSlice& s,
+                                                      const std::vector<std::uint32_t>& contours,
+                                                      std::vector<std::uint32_t>& local_of);
 
 /// Per-slab scratch: slice vertex -> local id of the current call, kNone between calls.
 struct SlabScratch {

@@ -15,19 +15,24 @@
 #include "reconstruct_planes.hpp"
 
 namespace cmbg::detail {
-namespace {
 
-using Tri = std::array<std::uint32_t, 3>;
+std::shared_ptr<const CallSide> SideCache::find(const std::vector<std::uint32_t>& contours) const {
+    const std::lock_guard<std::mutex> lock(mu_);
+    const auto it = sides_.find(contours);
+    return it == sides_.end() ? nullptr : it->second;
+}
 
-/// A call's contours of one slice, triangulated, as BG's SliceTriangulation,
-/// with the slice vertex id of every local vertex.
-struct CallSide {
-    SliceTriangulation tri;
-    std::vector<std::uint32_t> global;  ///< local vertex -> slice vertex id
-};
+std::shared_ptr<const CallSide> SideCache::keep(const std::vector<std::uint32_t>& contours,
+                                                std::shared_ptr<const CallSide> side) {
+    const std::lock_guard<std::mutex> lock(mu_);
+    return sides_.emplace(contours, std::move(side)).first->second;
+}
 
-/// Subset DT of the listed contours, compacted to local ids. local_of is a
-/// scratch array over the slice's vertices, all kNone on entry and on exit.
+std::size_t SideCache::size() const {
+    const std::lock_guard<std::mutex> lock(mu_);
+    return sides_.size();
+}
+
 CallSide make_side(const ConformingSlice& cs, const std::vector<std::uint32_t>& contours,
                    std::vector<std::uint32_t>& local_of) {
     CallSide side;
@@ -58,6 +63,16 @@ CallSide make_side(const ConformingSlice& cs, const std::vector<std::uint32_t>& 
     for (std::uint32_t g : side.global) local_of[g] = kNone;
     return side;
 }
+
+std::shared_ptr<const CallSide> side_of(const PreparedSlice& s, const std::vector<std::uint32_t>& contours,
+                                        std::vector<std::uint32_t>& local_of) {
+    if (std::shared_ptr<const CallSide> kept = s.sides.find(contours)) return kept;
+    return s.sides.keep(contours, std::make_shared<const CallSide>(make_side(s.conforming, contours, local_of)));
+}
+
+namespace {
+
+using Tri = std::array<std::uint32_t, 3>;
 
 /// Depth of the outermost contours of a call: even = a solid call, odd = a hole call.
 std::uint32_t call_depth(const PreparedSlice* s, const std::vector<std::uint32_t>& contours) {
@@ -114,8 +129,10 @@ void surface_call(const PreparedSlice* lo, const PreparedSlice* hi,
     const bool hole = (lower.empty() ? call_depth(hi, upper) : call_depth(lo, lower)) % 2 == 1;
     if (!lower.empty() && !upper.empty()) {
         ++report.bg_calls;
-        const CallSide a = make_side(lo->conforming, lower, scratch.local_lower);
-        const CallSide b = make_side(hi->conforming, upper, scratch.local_upper);
+        const std::shared_ptr<const CallSide> pa = side_of(*lo, lower, scratch.local_lower);
+        const std::shared_ptr<const CallSide> pb = side_of(*hi, upper, scratch.local_upper);
+        const CallSide& a = *pa;
+        const CallSide& b = *pb;
         const SlabTetrahedra tets = build_slab_tetrahedra(a.tri, b.tri);
         const SlabSurface surf = extract_slab_surface(a.tri, b.tri, tets);
         if (report.slab_check.empty()) report.slab_check = check_slab_surface(a.tri, b.tri, surf);
@@ -141,8 +158,9 @@ void surface_call(const PreparedSlice* lo, const PreparedSlice* hi,
     ++report.cap_calls;
     const bool on_lower = !lower.empty();
     const PreparedSlice* s = on_lower ? lo : hi;
-    const CallSide side = make_side(s->conforming, on_lower ? lower : upper,
-                                    on_lower ? scratch.local_lower : scratch.local_upper);
+    const std::shared_ptr<const CallSide> kept =
+        side_of(*s, on_lower ? lower : upper, on_lower ? scratch.local_lower : scratch.local_upper);
+    const CallSide& side = *kept;
     for (std::size_t k = 0; k < side.tri.inside.size(); ++k) {
         if (!side.tri.inside[k]) continue;
         ++report.cap_triangles;
