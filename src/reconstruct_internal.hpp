@@ -27,33 +27,50 @@ struct CallSide {
 /// The call sides that the slabs of one slice built, by contour list: the
 /// two slabs at a slice often triangulate the same subset of it (femur at
 /// 500 planes: half the subsets are the whole slice), and a slab that
-/// settles rebuilds its calls. A side depends only on the slice and the
-/// list (make_side is deterministic), so whichever thread builds it first,
-/// every caller gets the same side. The key is the list itself (exact
-/// comparison: no hash, no collisions). Thread-safe: slabs x - 1 and x
-/// ask concurrently; a side is built outside the lock, and when two threads
-/// built the same side the first one kept wins (the other is equal).
-/// Lives as long as its PreparedSlice (the stream drops slices as it goes).
+/// settles its calls rebuilds them. A side depends only on the slice and
+/// the list (make_side is deterministic), so whichever thread builds it
+/// first, every caller gets the same side. The key is the list itself
+/// (exact comparison: no hash, no collisions; the order matters, it numbers
+/// the side's vertices). Thread-safe: slabs x - 1 and x ask concurrently; a
+/// side is built outside the lock, and when two threads built the same side
+/// the first one kept wins (the other is equal). Memory: once both slabs of
+/// the slice have run (slab_done for each), the sides are dropped and no
+/// more are kept (later rebuilds of a settled plane build again), so only
+/// slices with one slab done hold sides.
 class SideCache {
 public:
+    /// The slab that uses the slice: the one below it (the slice is its
+    /// upper side) or the one above it (its lower side).
+    enum Slab : std::uint8_t { kBelow = 1, kAbove = 2 };
+
     SideCache() = default;
-    /// Moves (of a PreparedSlice, while no slab uses it) take the sides, not the lock.
-    SideCache(SideCache&& o) noexcept : sides_(std::move(o.sides_)) {}
+    /// Moves (of a PreparedSlice, while no slab uses it) take the state, not the lock.
+    SideCache(SideCache&& o) noexcept : sides_(std::move(o.sides_)), done_(o.done_), hits_(o.hits_) {}
     SideCache& operator=(SideCache&& o) noexcept {
         sides_ = std::move(o.sides_);
+        done_ = o.done_;
+        hits_ = o.hits_;
         return *this;
     }
+
     /// The side kept for contours, or null.
-    [[nodiscard]] std::shared_ptr<const CallSide> find(const std::vector<std::uint32_t>& contours) const;
-    /// Keeps side for contours unless a side is kept already; returns the kept one.
+    [[nodiscard]] std::shared_ptr<const CallSide> find(const std::vector<std::uint32_t>& contours);
+    /// Keeps side for contours unless a side is kept already (or both slabs
+    /// are done: then nothing is kept); returns the kept one (or side).
     std::shared_ptr<const CallSide> keep(const std::vector<std::uint32_t>& contours,
                                          std::shared_ptr<const CallSide> side);
+    /// Slab `slab` of the slice has run; after both, the sides are dropped.
+    void slab_done(Slab slab);
     /// How many sides are kept.
     [[nodiscard]] std::size_t size() const;
+    /// How many finds returned a kept side.
+    [[nodiscard]] std::size_t hits() const;
 
 private:
     mutable std::mutex mu_;
     std::map<std::vector<std::uint32_t>, std::shared_ptr<const CallSide>> sides_;
+    std::uint8_t done_ = 0;  ///< Slab bits
+    std::size_t hits_ = 0;
 };
 
 /// Everything computed once per slice and shared by the two slabs at it.
@@ -76,8 +93,8 @@ struct PreparedSlice {
 [[nodiscard]] CallSide make_side(const ConformingSlice& cs, const std::vector<std::uint32_t>& contours,
                                  std::vector<std::uint32_t>& local_of);
 
-/// make_side(s.conforming, contours, local_of), kept in s.sides (built
-/// only when not kept yet).
+/// make_side(s.conforming, contours, local_of) through s.sides (built only
+/// when not kept there).
 [[nodiscard]] std::shared_ptr<const CallSide> side_of(const PreparedSlice& s,
                                                       const std::vector<std::uint32_t>& contours,
                                                       std::vector<std::uint32_t>& local_of);

@@ -16,21 +16,35 @@
 
 namespace cmbg::detail {
 
-std::shared_ptr<const CallSide> SideCache::find(const std::vector<std::uint32_t>& contours) const {
+std::shared_ptr<const CallSide> SideCache::find(const std::vector<std::uint32_t>& contours) {
     const std::lock_guard<std::mutex> lock(mu_);
     const auto it = sides_.find(contours);
-    return it == sides_.end() ? nullptr : it->second;
+    if (it == sides_.end()) return nullptr;
+    ++hits_;
+    return it->second;
 }
 
 std::shared_ptr<const CallSide> SideCache::keep(const std::vector<std::uint32_t>& contours,
                                                 std::shared_ptr<const CallSide> side) {
     const std::lock_guard<std::mutex> lock(mu_);
+    if (done_ == (kBelow | kAbove)) return side;
     return sides_.emplace(contours, std::move(side)).first->second;
+}
+
+void SideCache::slab_done(Slab slab) {
+    const std::lock_guard<std::mutex> lock(mu_);
+    done_ |= slab;
+    if (done_ == (kBelow | kAbove)) sides_.clear();
 }
 
 std::size_t SideCache::size() const {
     const std::lock_guard<std::mutex> lock(mu_);
     return sides_.size();
+}
+
+std::size_t SideCache::hits() const {
+    const std::lock_guard<std::mutex> lock(mu_);
+    return hits_;
 }
 
 CallSide make_side(const ConformingSlice& cs, const std::vector<std::uint32_t>& contours,
@@ -395,9 +409,28 @@ SlabScratch make_scratch(const PreparedSlice* lo, const PreparedSlice* hi) {
 
 }  // namespace
 
+namespace {
+
+/// Tells the two slices of a slab, when it goes out of scope, that the
+/// slab has run (SideCache::slab_done).
+struct SlabRun {
+    const PreparedSlice* lo;
+    const PreparedSlice* hi;
+    SlabRun(const PreparedSlice* l, const PreparedSlice* h) : lo(l), hi(h) {}
+    SlabRun(const SlabRun&) = delete;
+    SlabRun& operator=(const SlabRun&) = delete;
+    ~SlabRun() {
+        if (lo) lo->sides.slab_done(SideCache::kAbove);
+        if (hi) hi->sides.slab_done(SideCache::kBelow);
+    }
+};
+
+}  // namespace
+
 Error run_slab(const PreparedSlice* lo, const PreparedSlice* hi, int lower_index,
                const ReconstructOptions& options, SlabReport& report, SlabBuild& out) {
     const auto t0 = std::chrono::steady_clock::now();
+    const SlabRun run(lo, hi);
     report.lower = lower_index;
     out = SlabBuild{};
     SlabScratch scratch = make_scratch(lo, hi);

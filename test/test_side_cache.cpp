@@ -3,9 +3,9 @@
 // a kept side is the side make_side builds afresh (every array, bit for
 // bit), asked again it is the same object, lists that differ by one
 // contour (or only in order) are different sides, threads asking for one
-// list at once all get one side equal to a fresh build, and a slab run
-// against filled caches (all hits) gives the triangles of a run against
-// empty ones (all builds).
+// list at once all get one side equal to a fresh build, and a slab that
+// finds its sides kept by the slab below gives the triangles of one that
+// builds them all; once both slabs of a slice ran, its sides are dropped.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -180,43 +180,46 @@ TEST_CASE("side cache: threads asking for one list at once get one side, the fre
     }
 }
 
-TEST_CASE("side cache: a slab against filled caches gives the triangles of one against empty caches") {
-    // Two slices whose contours map one to one (shifted a little): BG calls
-    // and caps; the upper slice then serves as the lower slice of the next
-    // slab, as in the stream.
+TEST_CASE("side cache: a slab that finds its sides kept gives the triangles of one that builds them") {
+    // Three slices whose contours map one to one (shifted a little): BG
+    // calls and caps. Slab 0 (slices 0, 1) keeps slice 1's sides; slab 1
+    // (slices 1, 2) finds them there; the same slab on fresh copies of
+    // slices 1 and 2 builds every side itself.
     const Slice s0 = five_contours(0.0, 0.0), s1 = five_contours(1.0, 0.2), s2 = five_contours(2.0, 0.4);
-    detail::PreparedSlice p0, p1, p2;
+    detail::PreparedSlice p0, p1, p2, q1, q2;
     prepare(s0, 0, p0);
-    prepare(s1, static_cast<std::uint32_t>(p0.conforming.sub.points.size()), p1);
-    prepare(s2, p1.mesh_offset + static_cast<std::uint32_t>(p1.conforming.sub.points.size()), p2);
+    const auto off1 = static_cast<std::uint32_t>(p0.conforming.sub.points.size());
+    prepare(s1, off1, p1);
+    const auto off2 = off1 + static_cast<std::uint32_t>(p1.conforming.sub.points.size());
+    prepare(s2, off2, p2);
+    prepare(s1, off1, q1);
+    prepare(s2, off2, q2);
     ReconstructOptions o;
-    SlabReport r01, r12, again;
-    detail::SlabBuild b01, b12, b;
+    SlabReport r01, r12, fresh12;
+    detail::SlabBuild b01, b12, c12;
     REQUIRE(detail::run_slab(&p0, &p1, 0, o, r01, b01).ok());
     const std::size_t kept1 = p1.sides.size();
     REQUIRE(kept1 > 0);
+    CHECK(p1.sides.hits() == 0);
     REQUIRE(detail::run_slab(&p1, &p2, 1, o, r12, b12).ok());
-    // Slab 1 found slice 1's sides that slab 0 built: same lists, none added.
-    CHECK(p1.sides.size() == kept1);
-    // The same slabs again, every side now a hit: the same calls and triangles.
-    for (int k = 0; k < 2; ++k) {
-        CAPTURE(k);
-        const std::size_t n0 = p0.sides.size(), n1 = p1.sides.size(), n2 = p2.sides.size();
-        REQUIRE((k == 0 ? detail::run_slab(&p0, &p1, 0, o, again, b) : detail::run_slab(&p1, &p2, 1, o, again, b)).ok());
-        const detail::SlabBuild& want = k == 0 ? b01 : b12;
-        REQUIRE(b.calls.size() == want.calls.size());
-        for (std::size_t c = 0; c < b.calls.size(); ++c) CHECK(b.calls[c].tris == want.calls[c].tris);
-        CHECK(p0.sides.size() == n0);
-        CHECK(p1.sides.size() == n1);
-        CHECK(p2.sides.size() == n2);
+    CHECK(p1.sides.hits() > 0);          // slab 1 found slab 0's sides of slice 1
+    CHECK(p1.sides.size() == 0);          // both slabs of slice 1 ran: dropped
+    CHECK(p2.sides.size() > 0);           // slice 2 waits for its slab above
+    REQUIRE(detail::run_slab(&q1, &q2, 1, o, fresh12, c12).ok());
+    CHECK(q1.sides.hits() == 0);
+    REQUIRE(c12.calls.size() == b12.calls.size());
+    REQUIRE(!b12.calls.empty());
+    for (std::size_t c = 0; c < b12.calls.size(); ++c) {
+        CHECK(b12.calls[c].lower == c12.calls[c].lower);
+        CHECK(b12.calls[c].upper == c12.calls[c].upper);
+        CHECK(b12.calls[c].tris == c12.calls[c].tris);
     }
-    // And against fresh slices (empty caches) once more.
-    detail::PreparedSlice q1, q2;
-    prepare(s1, p1.mesh_offset, q1);
-    prepare(s2, p2.mesh_offset, q2);
-    REQUIRE(detail::run_slab(&q1, &q2, 1, o, again, b).ok());
-    REQUIRE(b.calls.size() == b12.calls.size());
-    for (std::size_t c = 0; c < b.calls.size(); ++c) CHECK(b.calls[c].tris == b12.calls[c].tris);
+    CHECK(r12.tetrahedra == fresh12.tetrahedra);
+    // A slice whose two slabs ran keeps nothing more (a later rebuild builds).
+    std::vector<std::uint32_t> local(p1.conforming.sub.points.size(), kNone);
+    const auto side = detail::side_of(p1, {0, 1, 2}, local);
+    check_same(*side, fresh(p1, {0, 1, 2}));
+    CHECK(p1.sides.size() == 0);
 }
 
 }  // TEST_SUITE
