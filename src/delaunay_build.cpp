@@ -205,28 +205,8 @@ Triangulation triangulate(const std::vector<Point2>& points) {
 
 TriangleIndex locate_triangle(const std::vector<Point2>& points, const Triangulation& dt, Point2 p,
                            TriangleIndex hint) {
-    const std::size_t nt = dt.triangle_count();
-    if (nt == 0) return kNone;
-    TriangleIndex t = hint < nt ? hint : 0;
-    HalfedgeIndex entry = kNone;
-    // A walk in a Delaunay triangulation never cycles; the bound only
-    // guards against a corrupted triangulation.
-    for (std::size_t steps = 0; steps <= nt; ++steps) {
-        bool moved = false;
-        for (int k = 0; k < 3; ++k) {
-            const HalfedgeIndex e = 3 * t + k;
-            if (e == entry) continue;
-            if (orient2d(points[dt.triangles[e]], points[dt.triangles[next_halfedge(e)]], p) == Sign::Negative) {
-                if (dt.halfedges[e] == kNone) return kNone;  // beyond a hull edge
-                entry = dt.halfedges[e];
-                t = triangle_of(entry);
-                moved = true;
-                break;
-            }
-        }
-        if (!moved) return t;
-    }
-    return kNone;
+    return detail::locate_with(points, dt, p, hint,
+                               [](Point2 a, Point2 b, Point2 c) { return orient2d(a, b, c); });
 }
 
 HalfedgeIndex Triangulation::find_edge(VertexIndex a, VertexIndex b) const {

@@ -87,9 +87,10 @@ double dist2(Point2 a, Point2 b) { return (a.x - b.x) * (a.x - b.x) + (a.y - b.y
 /// Does c stay clear of every subsegment's diametral circle in its cavity
 /// (the triangles whose circumcircle holds c), starting from triangle u?
 /// in_cavity (per triangle, all zero) marks the cavity's triangles while
-/// it grows and is all zero again on return.
-bool clear_of_subsegments(const SubdividedSlice& sub, const Triangulation& dt, Point2 c,
-                          TriangleIndex u, std::vector<TriangleIndex>& cavity,
+/// it grows and is all zero again on return. filter: for a box holding
+/// sub.points and c.
+bool clear_of_subsegments(const SubdividedSlice& sub, const Triangulation& dt, const BoxFilter& filter,
+                          Point2 c, TriangleIndex u, std::vector<TriangleIndex>& cavity,
                           std::vector<std::uint8_t>& in_cavity) {
     cavity.assign(1, u);
     in_cavity[u] = 1;
@@ -109,7 +110,7 @@ bool clear_of_subsegments(const SubdividedSlice& sub, const Triangulation& dt, P
                 if (in_cavity[g]) continue;
                 const Point2 p = sub.points[dt.triangles[3 * g]], q = sub.points[dt.triangles[3 * g + 1]],
                              r = sub.points[dt.triangles[3 * g + 2]];
-                if (incircle(p, q, r, c) != Sign::Negative) {  // on the circle counts
+                if (filter.incircle(p, q, r, c, nullptr) != Sign::Negative) {  // on the circle counts
                     cavity.push_back(g);
                     in_cavity[g] = 1;
                 }
@@ -201,15 +202,26 @@ void add_interior_points(const Slice& slice, ConformingSlice& cs) {
     std::vector<TriangleIndex> cavity;
     std::vector<std::uint8_t> in_cavity(dt0.triangle_count(), 0);
     std::vector<Accepted> accepted;
+    // The walk and the cavity test decide through the box filter of the
+    // points' box (the same signs as the full predicates: the same points
+    // accepted); a candidate outside the box is outside the hull, which
+    // the unfiltered walk reports.
+    Box2 box;
+    for (const Point2 p : sub.points) box.add(p);
+    BoxFilter filter;
+    filter.set(box);
+    const auto filtered_orient = [&filter](Point2 a, Point2 b, Point2 c) { return filter.orient2d(a, b, c, nullptr); };
     for (const Candidate& k : cands) {
         if (accepted.size() >= budget) break;
         const Point2 c = circumcenter(sub.points, dt0, k.t);
         if (!std::isfinite(c.x) || !std::isfinite(c.y)) continue;
-        const TriangleIndex u = locate_triangle(sub.points, dt0, c, k.t);
+        const TriangleIndex u = box.contains(c) ? locate_with(sub.points, dt0, c, k.t, filtered_orient)
+                                                : locate_triangle(sub.points, dt0, c, k.t);
         if (u == kNone || owner[u] != owner[k.t] || taken[u]) continue;
+        assert(box.contains(c));  // in a triangle of dt0
         bool at_vertex = false;
         for (int i = 0; i < 3; ++i) at_vertex |= sub.points[dt0.triangles[3 * u + i]] == c;
-        if (at_vertex || !clear_of_subsegments(sub, dt0, c, u, cavity, in_cavity)) continue;
+        if (at_vertex || !clear_of_subsegments(sub, dt0, filter, c, u, cavity, in_cavity)) continue;
         taken[u] = 1;
         accepted.push_back({c, owner[k.t], u});
     }

@@ -221,6 +221,36 @@ inline void advise_huge_pages(const std::vector<T>& v) {
 }
 
 
+/// locate_triangle (delaunay.hpp) with orient(a, b, c) as orient2d: the
+/// same visibility walk for any orient that gives orient2d's signs (e.g. a
+/// BoxFilter's over a box holding the points and p), so the same answer.
+template <class Orient>
+[[nodiscard]] TriangleIndex locate_with(const std::vector<Point2>& points, const Triangulation& dt, Point2 p,
+                                        TriangleIndex hint, Orient orient) {
+    const std::size_t nt = dt.triangle_count();
+    if (nt == 0) return kNone;
+    TriangleIndex t = hint < nt ? hint : 0;
+    HalfedgeIndex entry = kNone;
+    // A walk in a Delaunay triangulation never cycles; the bound only
+    // guards against a corrupted triangulation.
+    for (std::size_t steps = 0; steps <= nt; ++steps) {
+        bool moved = false;
+        for (int k = 0; k < 3; ++k) {
+            const HalfedgeIndex e = 3 * t + k;
+            if (e == entry) continue;
+            if (orient(points[dt.triangles[e]], points[dt.triangles[next_halfedge(e)]], p) == Sign::Negative) {
+                if (dt.halfedges[e] == kNone) return kNone;  // beyond a hull edge
+                entry = dt.halfedges[e];
+                t = triangle_of(entry);
+                moved = true;
+                break;
+            }
+        }
+        if (!moved) return t;
+    }
+    return kNone;
+}
+
 /// Ids of points in insertion order: BRIO rounds, each sorted along a
 /// Hilbert curve over the bounding box (ties by id), for short walks.
 [[nodiscard]] std::vector<VertexIndex> insertion_order(const std::vector<Point2>& points,

@@ -4,7 +4,9 @@
 // boxes it cannot bound (empty, one point, huge, tiny, infinite) to the full
 // filter entirely. Inputs: random points in boxes at scales 2^-300 .. 2^300
 // (and translated far from the origin), integer grids (many exact ties),
-// nearly cocircular points a few ulps off a circle.
+// nearly cocircular points a few ulps off a circle. The walk through the
+// box filter (locate_with, as add_interior_points uses it) finds the
+// triangle locate_triangle finds, also for points on edges and vertices.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -133,6 +135,43 @@ TEST_CASE("box filter: boxes it cannot bound give infinite bounds") {
     CHECK(f.orient2d_err < 1e-14);
     CHECK(f.incircle_err > 0.0);
     CHECK(f.incircle_err < 1e-13);
+}
+
+TEST_CASE("box filter: the filtered walk finds the triangle of locate_triangle (on edges and vertices too)") {
+    testrng::SplitMix64 rng(31);
+    for (const double scale : {1.0, 0x1p-40, 0x1p60}) {
+        CAPTURE(scale);
+        // An integer grid (cocircular quadruples, collinear rows) jittered on
+        // half of its points: queries on grid points hit vertices and edges.
+        std::vector<Point2> pts;
+        for (int i = 0; i < 20; ++i)
+            for (int j = 0; j < 20; ++j) {
+                const double jx = rng.below(2) ? rng.uniform(-0.3, 0.3) : 0.0;
+                pts.push_back({(i + jx) * scale, j * scale});
+            }
+        const Triangulation dt = triangulate(pts);
+        REQUIRE(check(pts, dt).empty());
+        const Box2 box = box_of(pts);
+        detail::BoxFilter f;
+        f.set(box);
+        const auto filtered = [&f](Point2 a, Point2 b, Point2 c) { return f.orient2d(a, b, c, nullptr); };
+        int inside = 0;
+        for (int k = 0; k < 4000; ++k) {
+            // Grid points, midpoints of grid edges, and random points in the box.
+            Point2 q;
+            const int kind = k % 3;
+            const double x = rng.below(20), y = rng.below(20);
+            if (kind == 0) q = {x * scale, y * scale};
+            else if (kind == 1) q = {(x + 0.5) * scale, y * scale};
+            else q = {rng.uniform(box.lo.x, box.hi.x), rng.uniform(box.lo.y, box.hi.y)};
+            if (!box.contains(q)) continue;
+            const auto hint = static_cast<TriangleIndex>(rng.below(static_cast<int>(dt.triangle_count())));
+            const TriangleIndex want = locate_triangle(pts, dt, q, hint);
+            CHECK(detail::locate_with(pts, dt, q, hint, filtered) == want);
+            inside += want != kNone;
+        }
+        CHECK(inside > 3000);
+    }
 }
 
 }  // TEST_SUITE
