@@ -20,6 +20,32 @@
 // be a->b. When the directions do not alternate this way the edge is
 // counted as unpaired and its unmatched faces stay unpaired.
 //
+// Step 1b, two voids along an edge. Around an edge of 2k alternating
+// faces there are exactly two pairings that keep the orientation: across
+// the solid wedges (step 1) and across the void wedges (each a->b face
+// with the next face counter-clockwise). Step 1 seals each solid wedge on
+// its own copy of the edge: it separates SOLIDS that touch along the edge
+// (two cubes sharing an edge) and keeps the void connected through it. At
+// an end vertex the faces' link is a curve on a small sphere with the edge
+// as a node; two solids touching there are two loops through the node
+// bounding solid lobes, and step 1 keeps the two loops apart (two fans, the
+// vertex splits). When VOIDS touch along the edge (a block with two
+// cavities sharing an edge; two hole tubes closing onto one interior edge
+// of a slice), the loops bound void lobes and step 1 joins them into one
+// loop: one fan, no split, and the edge keeps its faces. The other
+// smoothing of that node cuts the one loop at the node into two (an
+// oriented loop reconnected at two points in the orientation-keeping way
+// is two loops), so pairing across the voids separates the voids: each
+// keeps its own copy of the edge, the solid stays connected across it
+// (as a sliver of zero width) and the volume, faces and points are
+// unchanged. So: an edge between listed vertices whose step-1 pairing
+// leaves more than two faces on one copy (one pair of fans of its two
+// ends) is paired across its voids instead, in edge order, when that
+// leaves at most two faces on every copy and keeps every other such edge
+// at its two ends separated that was. Every decision reads the stars of
+// the edge's two ends and the exact angular order; an edge step 1
+// separates is never changed.
+//
 // Step 2, vertices. The corners at a vertex are joined through paired
 // halfedges (two-face edges are paired with their twin); every vertex whose
 // corners form k > 1 fans keeps the fan with the smallest corner and gives
@@ -70,9 +96,11 @@ struct Wing {
 
 /// Pairs the faces around an edge with more than two faces (see step 1),
 /// given its halfedges[0 .. n) in ascending order; each matched pair of
-/// positions in that list goes to `pairs`. False when the face directions
-/// do not alternate (some face stays unmatched).
-bool pair_around_edge(const TriangleMesh& mesh, const std::uint32_t* halfedges, std::size_t n,
+/// positions in that list goes to `pairs`. Across the solid wedges (each
+/// b->a face with the next face counter-clockwise) or, with `voids`, across
+/// the void wedges (each a->b face with the next). False when the face
+/// directions do not alternate (some face stays unmatched).
+bool pair_around_edge(const TriangleMesh& mesh, const std::uint32_t* halfedges, std::size_t n, bool voids,
                       std::vector<Wing>& wings, std::vector<std::pair<std::uint32_t, std::uint32_t>>& pairs) {
     const std::uint32_t h0 = halfedges[0];
     const std::uint32_t va = std::min(source(mesh, h0), target(mesh, h0));
@@ -122,7 +150,8 @@ bool pair_around_edge(const TriangleMesh& mesh, const std::uint32_t* halfedges, 
     std::vector<char> used(n, 0);
     for (std::size_t i = 0; i < n; ++i) {
         const std::size_t j = (i + 1) % n;
-        if (wings[i].forward || !wings[j].forward || used[i] || used[j]) continue;
+        // Solid wedge: b->a then a->b counter-clockwise; void wedge: the reverse.
+        if (wings[i].forward != voids || wings[j].forward == voids || used[i] || used[j]) continue;
         used[i] = used[j] = 1;
         matched += 2;
         pairs.emplace_back(wings[i].pos, wings[j].pos);
@@ -137,7 +166,24 @@ struct Incident {
     std::uint32_t local;     ///< its face's corner at the vertex, as an index into the star
 };
 
-/// Reused buffers of plan_vertex.
+/// A non-manifold edge whose two endpoints are listed, and its pairing.
+struct EdgePairing {
+    std::uint32_t lo = kNone, hi = kNone;  ///< endpoints, lo < hi
+    bool complete = false;  ///< the solid-wedge pairing matches every face
+    bool voids = false;     ///< paired across the void wedges instead
+};
+
+/// The pairing chosen for the edge (lo, hi): across voids or not (solid
+/// wedges for every edge not listed).
+bool across_voids(const std::vector<EdgePairing>& pairings, std::uint32_t lo, std::uint32_t hi) {
+    const auto it = std::lower_bound(pairings.begin(), pairings.end(), std::make_pair(lo, hi),
+                                     [](const EdgePairing& e, const std::pair<std::uint32_t, std::uint32_t>& k) {
+                                         return std::make_pair(e.lo, e.hi) < k;
+                                     });
+    return it != pairings.end() && it->lo == lo && it->hi == hi && it->voids;
+}
+
+/// Reused buffers of join_corners and plan_vertex.
 struct Scratch {
     std::vector<Incident> incident;
     std::vector<std::uint32_t> halfedges;
@@ -145,13 +191,30 @@ struct Scratch {
     std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
     std::vector<std::uint32_t> parent;
     std::vector<std::pair<std::uint32_t, std::uint32_t>> fan_corner;  ///< (fan root, corner index)
+
+    /// Root of corner x's fan (path halving).
+    std::uint32_t find(std::uint32_t x) {
+        while (parent[x] != x) x = parent[x] = parent[parent[x]];
+        return x;
+    }
+    /// Joins the fans of corners x and y; the smaller corner index is the root.
+    void unite(std::uint32_t x, std::uint32_t y) {
+        x = find(x);
+        y = find(y);
+        if (x != y) parent[std::max(x, y)] = std::min(x, y);
+    }
 };
 
-/// Decides vertex v from its corners star[0 .. d) (ascending; at position
-/// offset of the stars given): pairs the faces around each edge at v,
-/// joins the corners into fans, and adds v's split, if any, to the plan.
-void plan_vertex(const TriangleMesh& mesh, std::uint32_t v, const std::uint32_t* star, std::uint32_t d,
-                 std::uint32_t offset, Scratch& s, PinchPlan& plan) {
+/// Joins vertex v's corners star[0 .. d) into fans: through the twins of
+/// two-face edges and the pairs of each edge with more than two faces
+/// (paired as `pairings` says). Leaves the halfedges at v in s.incident
+/// (by other endpoint, then halfedge) and the fans in s.parent. With
+/// `plan`, counts each edge with more than two faces at its lower
+/// endpoint; with `found`, lists those towards a listed higher endpoint
+/// (`listed`, ascending). Returns whether every edge at v has two faces.
+bool join_corners(const TriangleMesh& mesh, std::uint32_t v, const std::uint32_t* star, std::uint32_t d,
+                  const std::vector<EdgePairing>& pairings, Scratch& s, PinchPlan* plan,
+                  const std::vector<std::uint32_t>* listed, std::vector<EdgePairing>* found) {
     s.incident.clear();
     for (std::uint32_t j = 0; j < d; ++j) {
         const std::uint32_t c = star[j], p = prev(HalfedgeId{c}).idx;
@@ -163,39 +226,45 @@ void plan_vertex(const TriangleMesh& mesh, std::uint32_t v, const std::uint32_t*
     });
     s.parent.resize(d);
     std::iota(s.parent.begin(), s.parent.end(), std::uint32_t{0});
-    auto find = [&s](std::uint32_t x) {
-        while (s.parent[x] != x) x = s.parent[x] = s.parent[s.parent[x]];
-        return x;
-    };
-    auto unite = [&](std::uint32_t x, std::uint32_t y) {  // the smaller index (corner) is the root
-        x = find(x);
-        y = find(y);
-        if (x != y) s.parent[std::max(x, y)] = std::min(x, y);
-    };
     bool plain = true;  // every edge at v has two faces
     for (std::size_t a = 0, b = 0; a < s.incident.size(); a = b) {
         while (b < s.incident.size() && s.incident[b].other == s.incident[a].other) ++b;
         const std::size_t n = b - a;
         if (n != 2) plain = false;
         if (n == 2) {
-            unite(s.incident[a].local, s.incident[a + 1].local);  // twins
+            s.unite(s.incident[a].local, s.incident[a + 1].local);  // twins
         } else if (n > 2) {
+            const std::uint32_t w = s.incident[a].other;
+            const bool voids = across_voids(pairings, std::min(v, w), std::max(v, w));
             s.halfedges.clear();
             for (std::size_t k = a; k < b; ++k) s.halfedges.push_back(s.incident[k].halfedge);
             s.pairs.clear();
-            const bool all = pair_around_edge(mesh, s.halfedges.data(), n, s.wings, s.pairs);
-            if (v < s.incident[a].other) {  // counted once, at the lower endpoint
-                if (all) ++plan.report.edges_split;
-                else ++plan.report.edges_unpaired;
+            const bool all = pair_around_edge(mesh, s.halfedges.data(), n, voids, s.wings, s.pairs);
+            if (v < w && plan) {  // counted once, at the lower endpoint
+                if (all) ++plan->report.edges_split;
+                else ++plan->report.edges_unpaired;
+                if (voids) ++plan->report.edges_split_across_voids;
             }
-            for (const auto& [p, q] : s.pairs) unite(s.incident[a + p].local, s.incident[a + q].local);
+            if (v < w && found && std::binary_search(listed->begin(), listed->end(), w))
+                found->push_back({v, w, all, false});
+            for (const auto& [p, q] : s.pairs) s.unite(s.incident[a + p].local, s.incident[a + q].local);
         }
     }
+    return plain;
+}
+
+/// Decides vertex v from its corners star[0 .. d) (ascending; at position
+/// offset of the stars given): joins the corners into fans and adds v's
+/// split, if any, to the plan.
+void plan_vertex(const TriangleMesh& mesh, std::uint32_t v, const std::uint32_t* star, std::uint32_t d,
+                 std::uint32_t offset, const std::vector<EdgePairing>& pairings, Scratch& s, PinchPlan& plan,
+                 const std::vector<std::uint32_t>* listed, std::vector<EdgePairing>* found) {
+    const bool plain = join_corners(mesh, v, star, d, pairings, s, &plan, listed, found);
 
     // Fans in order of their roots (smallest corners); the first keeps v,
     // each further fan gets a new copy.
     s.fan_corner.clear();
-    for (std::uint32_t j = 0; j < d; ++j) s.fan_corner.emplace_back(find(j), j);
+    for (std::uint32_t j = 0; j < d; ++j) s.fan_corner.emplace_back(s.find(j), j);
     std::sort(s.fan_corner.begin(), s.fan_corner.end());
     const std::uint32_t nv = static_cast<std::uint32_t>(mesh.vertices.size());
     std::uint32_t current = v;
@@ -217,16 +286,92 @@ void plan_vertex(const TriangleMesh& mesh, std::uint32_t v, const std::uint32_t*
     }
 }
 
+/// Every listed vertex decided with the given pairings, in order.
+PinchPlan plan_all(const TriangleMesh& mesh, const VertexStars& stars, const std::vector<EdgePairing>& pairings,
+                   Scratch& scratch, std::vector<EdgePairing>* found) {
+    PinchPlan plan;
+    for (std::size_t i = 0; i < stars.vertices.size(); ++i) {
+        const std::uint32_t b = stars.begin[i], e = stars.begin[i + 1];
+        plan_vertex(mesh, stars.vertices[i], stars.corners.data() + b, e - b, b, pairings, scratch, plan,
+                    &stars.vertices, found);
+    }
+    return plan;
+}
+
+/// The fan of each face on the edge (v, w) at v (by halfedge, ascending),
+/// with the pairings given; v is listed.
+void fans_on_edge(const TriangleMesh& mesh, const VertexStars& stars, std::uint32_t v, std::uint32_t w,
+                  const std::vector<EdgePairing>& pairings, Scratch& s, std::vector<std::uint32_t>& out) {
+    const std::size_t i = static_cast<std::size_t>(
+        std::lower_bound(stars.vertices.begin(), stars.vertices.end(), v) - stars.vertices.begin());
+    assert(i < stars.vertices.size() && stars.vertices[i] == v);
+    const std::uint32_t b = stars.begin[i], e = stars.begin[i + 1];
+    (void)join_corners(mesh, v, stars.corners.data() + b, e - b, pairings, s, nullptr, nullptr, nullptr);
+    out.clear();
+    for (const Incident& x : s.incident)
+        if (x.other == w) out.push_back(s.find(x.local));
+}
+
+/// Whether edge `e` keeps at most two faces on each copy (pair of fans of
+/// its two ends) with the pairings given.
+bool edge_separated(const TriangleMesh& mesh, const VertexStars& stars, const EdgePairing& e,
+                    const std::vector<EdgePairing>& pairings, Scratch& s) {
+    std::vector<std::uint32_t> at_lo, at_hi;
+    fans_on_edge(mesh, stars, e.lo, e.hi, pairings, s, at_lo);
+    fans_on_edge(mesh, stars, e.hi, e.lo, pairings, s, at_hi);
+    assert(at_lo.size() == at_hi.size());  // the same faces, in halfedge order from both ends
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> copies;
+    for (std::size_t k = 0; k < at_lo.size(); ++k) copies.emplace_back(at_lo[k], at_hi[k]);
+    std::sort(copies.begin(), copies.end());
+    for (std::size_t k = 0; k + 2 < copies.size(); ++k)
+        if (copies[k] == copies[k + 2]) return false;
+    return true;
+}
+
+/// The second pairing (file comment, step 1b): in edge order, each edge
+/// whose solid-wedge pairing leaves more than two faces on a copy is paired
+/// across its void wedges when that separates it and keeps separated every
+/// other listed edge at its two ends that was separated. Returns whether
+/// any edge changed.
+bool choose_void_pairings(const TriangleMesh& mesh, const VertexStars& stars, std::vector<EdgePairing>& pairings,
+                          Scratch& s) {
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> at;  // (endpoint, edge index)
+    for (std::uint32_t k = 0; k < pairings.size(); ++k) {
+        at.emplace_back(pairings[k].lo, k);
+        at.emplace_back(pairings[k].hi, k);
+    }
+    std::sort(at.begin(), at.end());
+    bool changed = false;
+    std::vector<std::uint32_t> neighbours;
+    for (std::uint32_t k = 0; k < pairings.size(); ++k) {
+        if (!pairings[k].complete || edge_separated(mesh, stars, pairings[k], pairings, s)) continue;
+        neighbours.clear();
+        for (std::uint32_t x : {pairings[k].lo, pairings[k].hi})
+            for (auto it = std::lower_bound(at.begin(), at.end(), std::make_pair(x, std::uint32_t{0}));
+                 it != at.end() && it->first == x; ++it)
+                if (it->second != k && edge_separated(mesh, stars, pairings[it->second], pairings, s))
+                    neighbours.push_back(it->second);
+        pairings[k].voids = true;
+        bool keep = edge_separated(mesh, stars, pairings[k], pairings, s);
+        for (std::size_t j = 0; j < neighbours.size() && keep; ++j)
+            keep = edge_separated(mesh, stars, pairings[neighbours[j]], pairings, s);
+        if (keep) changed = true;
+        else pairings[k].voids = false;
+    }
+    return changed;
+}
+
 }  // namespace
 
 PinchPlan plan_pinch_repair(const TriangleMesh& mesh, const VertexStars& stars) {
-    PinchPlan plan;
+    // Solid wedges everywhere first; the edges with more than two faces
+    // between listed vertices are found on the way. Only where some edge is
+    // then paired across its voids is the plan made again.
     Scratch scratch;
-    for (std::size_t i = 0; i < stars.vertices.size(); ++i) {
-        const std::uint32_t b = stars.begin[i], e = stars.begin[i + 1];
-        plan_vertex(mesh, stars.vertices[i], stars.corners.data() + b, e - b, b, scratch, plan);
-    }
-    return plan;
+    std::vector<EdgePairing> pairings;  // in (lo, hi) order: found at lo, listed vertices ascending
+    PinchPlan plan = plan_all(mesh, stars, {}, scratch, &pairings);
+    if (pairings.empty() || !choose_void_pairings(mesh, stars, pairings, scratch)) return plan;
+    return plan_all(mesh, stars, pairings, scratch, nullptr);
 }
 
 std::vector<Point3> vertices_after_repair(const TriangleMesh& mesh, const PinchPlan& plan) {

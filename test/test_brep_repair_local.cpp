@@ -10,6 +10,11 @@
 // faces around an edge). The report update (update_report_after_repair)
 // equals check_topology of the repaired mesh field by field wherever it
 // claims to be exact, and the tests make sure it does so on most meshes.
+// The oracle is the old rule (solid wedges only): where the second pairing
+// (across the void wedges, two voids along an edge) acts, the meshes are
+// not compared with it; there the old result must keep an edge of more
+// than two faces that the new one splits (test_brep_repair_voids.cpp has
+// the hand-built cases).
 #include <doctest/doctest.h>
 
 #include <set>
@@ -177,6 +182,7 @@ struct Seen {
     int meshes = 0, repaired = 0;
     int derived = 0, rechecked = 0;  ///< repaired meshes whose report was updated / checked again
     int edges_split = 0, edges_unpaired = 0, many_fans = 0;
+    int void_paired = 0;  ///< meshes where the second pairing acted (not compared with the oracle)
 };
 
 /// One mesh: repair_pinches and the pipeline's path against the oracle,
@@ -188,9 +194,26 @@ void compare(const TriangleMesh& input, Seen& seen) {
 
     TriangleMesh got = input;
     const RepairReport got_rep = repair_pinches(got);
-    expect_same_repair(got_rep, want_rep);
-    CHECK(got.vertices == want.vertices);
-    CHECK(got.triangles == want.triangles);
+    // The oracle is the old rule (solid wedges only): compared exactly
+    // where the second pairing (across voids) does not act; where it acts,
+    // the old rule must have left an edge of more than two faces that the
+    // new one does not, with the same faces at the same points.
+    const bool voids = got_rep.edges_split_across_voids != 0;
+    if (!voids) {
+        expect_same_repair(got_rep, want_rep);
+        CHECK(got.vertices == want.vertices);
+        CHECK(got.triangles == want.triangles);
+    } else {
+        ++seen.void_paired;
+        CHECK(detail::check_topology(got, 1).nonmanifold_edges < detail::check_topology(want, 1).nonmanifold_edges);
+        CHECK(got_rep.edges_split == want_rep.edges_split);
+        CHECK(got_rep.edges_unpaired == want_rep.edges_unpaired);
+        REQUIRE(got.triangles.size() == input.triangles.size());
+        for (std::size_t f = 0; f < input.triangles.size(); ++f)
+            for (int k = 0; k < 3; ++k)
+                if (input.triangles[f][k] < input.vertices.size())
+                    CHECK(got.vertices[got.triangles[f][k]] == input.vertices[input.triangles[f][k]]);
+    }
 
     // The pipeline: plan on the defects' stars only, then update the report.
     detail::TopologyDefects defects;
@@ -207,17 +230,18 @@ void compare(const TriangleMesh& input, Seen& seen) {
     CHECK(defects.pinched.size() == rep.pinched_vertices);
     CHECK(defects.nonmanifold_edges.size() == rep.nonmanifold_edges);
     const detail::PinchPlan plan = detail::plan_pinch_repair(input, defects.candidates);
-    expect_same_repair(plan.report, want_rep);
+    expect_same_repair(plan.report, got_rep);  // the pipeline's path is repair_pinches
+    CHECK(plan.report.edges_split_across_voids == got_rep.edges_split_across_voids);
     TriangleMesh local = input;
     detail::apply_pinch_repair(local, plan);
-    CHECK(local.vertices == want.vertices);
-    CHECK(local.triangles == want.triangles);
+    CHECK(local.vertices == got.vertices);
+    CHECK(local.triangles == got.triangles);
 
     if (!plan.copied.empty()) ++seen.repaired;
     seen.edges_split += want_rep.edges_split != 0;
     seen.edges_unpaired += want_rep.edges_unpaired != 0;
     seen.many_fans += want_rep.vertices_added > want_rep.vertices_split;
-    const MeshReport after = detail::check_topology(want, 1);
+    const MeshReport after = detail::check_topology(got, 1);
     if (detail::update_report_after_repair(rep, defects, plan)) {
         if (!plan.copied.empty()) ++seen.derived;
         expect_same_report(rep, after);
@@ -286,6 +310,7 @@ TEST_CASE("local repair: same as the whole-mesh repair on random voxel sets") {
     CHECK(seen.edges_split > 50);
     CHECK(seen.many_fans > 10);
     CHECK(seen.rechecked > 50);  // split vertices on edges of four faces: checked again
+    CHECK(seen.void_paired >= 1);  // two voxel voids along an edge, split by the second pairing
 }
 
 TEST_CASE("local repair: same as the whole-mesh repair on glued closed meshes") {

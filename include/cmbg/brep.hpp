@@ -211,6 +211,9 @@ struct CheckOptions {
 struct RepairReport {
     std::uint32_t edges_split = 0;      ///< edges with > 2 faces separated into two-face edges
     std::uint32_t edges_unpaired = 0;   ///< such edges whose faces could not all be paired
+    /// Of edges_split, those paired across their void wedges (two voids
+    /// touching along the edge; see repair_pinches). Not in to_json.
+    std::uint32_t edges_split_across_voids = 0;
     std::uint32_t vertices_split = 0;   ///< vertices whose faces formed more than one fan
     std::uint32_t vertices_added = 0;   ///< new vertex copies created by the splits
     std::vector<std::uint32_t> first_split_vertices;  ///< the first kReportListed split, ascending
@@ -224,6 +227,10 @@ struct RepairReport {
 /// face is paired with its neighbour that bounds the same solid wedge given
 /// the faces' orientations; then every vertex whose faces form k > 1 fans
 /// (through paired or two-face edges) becomes k vertices at the same point.
+/// Where that pairing leaves more than two faces on one copy of the edge
+/// (two voids touching along it: the solid wedges' pairing joins the voids'
+/// fans at both ends), the edge's faces are paired across the void wedges
+/// instead, which separates the voids and splits the ends.
 /// New vertices are appended in a deterministic order (by vertex, then by
 /// each fan's smallest corner 3f + i); triangles keep their order and
 /// orientation. Each vertex is decided from its own star (every face around
