@@ -44,7 +44,10 @@
 // leaves at most two faces on every copy and keeps every other such edge
 // at its two ends separated that was. Every decision reads the stars of
 // the edge's two ends and the exact angular order; an edge step 1
-// separates is never changed.
+// separates is never changed. plan_pinch_repair (the pipeline's final
+// repair) and repair_pinches(mesh, true) do step 1b; repair_pinches(mesh)
+// does not (the plane settling asks it which in-plane edges the old rule
+// cannot split, and unites the calls there: see docs/FIDELITY.md).
 //
 // Step 2, vertices. The corners at a vertex are joined through paired
 // halfedges (two-face edges are paired with their twin); every vertex whose
@@ -363,15 +366,24 @@ bool choose_void_pairings(const TriangleMesh& mesh, const VertexStars& stars, st
 
 }  // namespace
 
-PinchPlan plan_pinch_repair(const TriangleMesh& mesh, const VertexStars& stars) {
+namespace {
+
+/// plan_pinch_repair, with or without the second pairing.
+PinchPlan plan_repair(const TriangleMesh& mesh, const VertexStars& stars, bool across_voids) {
     // Solid wedges everywhere first; the edges with more than two faces
     // between listed vertices are found on the way. Only where some edge is
     // then paired across its voids is the plan made again.
     Scratch scratch;
     std::vector<EdgePairing> pairings;  // in (lo, hi) order: found at lo, listed vertices ascending
     PinchPlan plan = plan_all(mesh, stars, {}, scratch, &pairings);
-    if (pairings.empty() || !choose_void_pairings(mesh, stars, pairings, scratch)) return plan;
+    if (!across_voids || pairings.empty() || !choose_void_pairings(mesh, stars, pairings, scratch)) return plan;
     return plan_all(mesh, stars, pairings, scratch, nullptr);
+}
+
+}  // namespace
+
+PinchPlan plan_pinch_repair(const TriangleMesh& mesh, const VertexStars& stars) {
+    return plan_repair(mesh, stars, true);
 }
 
 std::vector<Point3> vertices_after_repair(const TriangleMesh& mesh, const PinchPlan& plan) {
@@ -449,7 +461,9 @@ bool update_report_after_repair(MeshReport& rep, const TopologyDefects& defects,
 
 }  // namespace detail
 
-RepairReport repair_pinches(TriangleMesh& mesh) {
+RepairReport repair_pinches(TriangleMesh& mesh) { return repair_pinches(mesh, false); }
+
+RepairReport repair_pinches(TriangleMesh& mesh, bool across_voids) {
     // Every vertex with its usable corners (counting sort by vertex).
     const std::uint32_t nv = static_cast<std::uint32_t>(mesh.vertices.size());
     const std::uint32_t nf = static_cast<std::uint32_t>(mesh.triangles.size());
@@ -471,7 +485,7 @@ RepairReport repair_pinches(TriangleMesh& mesh) {
             if (usable(mesh.triangles[f]))
                 for (std::uint32_t i = 0; i < 3; ++i) all.corners[fill[mesh.triangles[f][i]]++] = 3 * f + i;
     }
-    const detail::PinchPlan plan = detail::plan_pinch_repair(mesh, all);
+    const detail::PinchPlan plan = detail::plan_repair(mesh, all, across_voids);
     detail::apply_pinch_repair(mesh, plan);
     return plan.report;
 }

@@ -227,16 +227,21 @@ struct RepairReport {
 /// face is paired with its neighbour that bounds the same solid wedge given
 /// the faces' orientations; then every vertex whose faces form k > 1 fans
 /// (through paired or two-face edges) becomes k vertices at the same point.
-/// Where that pairing leaves more than two faces on one copy of the edge
-/// (two voids touching along it: the solid wedges' pairing joins the voids'
-/// fans at both ends), the edge's faces are paired across the void wedges
-/// instead, which separates the voids and splits the ends.
+/// This form pairs across the solid wedges only (the rule the plane
+/// settling of the reconstruction asks about); see the two-argument form.
 /// New vertices are appended in a deterministic order (by vertex, then by
 /// each fan's smallest corner 3f + i); triangles keep their order and
 /// orientation. Each vertex is decided from its own star (every face around
 /// an edge at v has v), so no whole-mesh structure is built: memory is the
 /// corners grouped by vertex, 4 bytes per corner and per vertex.
 [[nodiscard]] RepairReport repair_pinches(TriangleMesh& mesh);
+
+/// repair_pinches; with `across_voids` (what reconstruct() does), an edge
+/// whose solid-wedge pairing leaves more than two faces on one copy (two
+/// voids touching along it: that pairing joins the voids' fans at both
+/// ends) has its faces paired across the void wedges instead, which
+/// separates the voids and splits the ends (brep_repair.cpp, step 1b).
+[[nodiscard]] RepairReport repair_pinches(TriangleMesh& mesh, bool across_voids);
 
 /// The repair counts as one JSON object (deterministic).
 [[nodiscard]] std::string to_json(const RepairReport& report);
