@@ -259,7 +259,7 @@ void test_band(const TriangleMesh& mesh, const Grid& grid, const Band& band, con
                 const auto& tri = mesh.triangles[band.tris[x]];
                 buf.boxes[x] = box_of(mesh, band.tris[x]);
                 buf.cells[x] = grid.cells(buf.boxes[x]);
-                buf.tris[x] = make_pair_triangle(mesh.vertices[tri[0]], mesh.vertices[tri[1]], mesh.vertices[tri[2]]);
+                prepare_pair_triangle(mesh.vertices[tri[0]], mesh.vertices[tri[1]], mesh.vertices[tri[2]], buf.tris[x]);
                 count += band.entries_of(grid, buf.cells[x]);
             }
             at[p + 1] = count;

@@ -124,6 +124,9 @@ inline std::uint64_t coord_key(double x) {
     return u;
 }
 
+/// Makes t the PairTriangle of corners a, b, c (in place).
+void prepare_pair_triangle(const Point3& a, const Point3& b, const Point3& c, PairTriangle& t);
+
 /// The PairTriangle of corners a, b, c.
 [[nodiscard]] PairTriangle make_pair_triangle(const Point3& a, const Point3& b, const Point3& c);
 

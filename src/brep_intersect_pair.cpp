@@ -200,8 +200,7 @@ unsigned shared_mask(const detail::selfx::PairTriangle& t, const detail::selfx::
 
 namespace detail::selfx {
 
-PairTriangle make_pair_triangle(const Point3& a, const Point3& b, const Point3& c) {
-    PairTriangle t;
+void prepare_pair_triangle(const Point3& a, const Point3& b, const Point3& c, PairTriangle& t) {
     t.p[0] = a;
     t.p[1] = b;
     t.p[2] = c;
@@ -219,7 +218,13 @@ PairTriangle make_pair_triangle(const Point3& a, const Point3& b, const Point3& 
     t.xkey[0] = coord_key(a.x);
     t.xkey[1] = coord_key(b.x);
     t.xkey[2] = coord_key(c.x);
-    for (const Point3* q : {&a, &b, &c}) t.nan = t.nan || q->x != q->x || q->y != q->y || q->z != q->z;
+    t.nan = a.x != a.x || a.y != a.y || a.z != a.z || b.x != b.x || b.y != b.y || b.z != b.z || c.x != c.x ||
+            c.y != c.y || c.z != c.z;
+}
+
+PairTriangle make_pair_triangle(const Point3& a, const Point3& b, const Point3& c) {
+    PairTriangle t;
+    prepare_pair_triangle(a, b, c, t);
     return t;
 }
 

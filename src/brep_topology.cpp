@@ -198,11 +198,39 @@ std::uint32_t count_coincident(const TriangleMesh& mesh, unsigned threads) {
     return c;
 }
 
-/// Whether the corners star[b .. e) of vertex v form more than one fan
-/// (scratch: reused buffers).
+/// Stars of at most this many corners are joined pair by pair (O(d^2),
+/// cheaper than sorting for the few corners of a typical vertex).
+constexpr std::uint32_t kSmallStar = 12;
+
+/// Whether the corners star[b .. e) of vertex v form more than one fan:
+/// corners sharing a neighbour (a face's next or previous vertex) are in
+/// one fan (scratch: reused buffers).
 bool is_pinched(const TriangleMesh& mesh, const std::uint32_t* star, std::uint32_t d,
                 std::vector<std::uint64_t>& near, std::vector<std::uint32_t>& parent) {
     if (d < 2) return false;
+    if (d <= kSmallStar) {  // every pair of corners compared: no sort
+        std::uint32_t next[kSmallStar], prev[kSmallStar], up[kSmallStar];
+        for (std::uint32_t j = 0; j < d; ++j) {
+            const std::uint32_t c = star[j];
+            next[j] = target(mesh, c);
+            prev[j] = source(mesh, c % 3 == 0 ? c + 2 : c - 1);  // previous halfedge's start
+            up[j] = j;
+        }
+        auto root = [&up](std::uint32_t x) {
+            while (up[x] != x) x = up[x] = up[up[x]];
+            return x;
+        };
+        std::uint32_t fans = d;
+        for (std::uint32_t j = 1; j < d; ++j)
+            for (std::uint32_t k = 0; k < j; ++k) {
+                if (next[j] != next[k] && next[j] != prev[k] && prev[j] != next[k] && prev[j] != prev[k]) continue;
+                const std::uint32_t a = root(j), b = root(k);
+                if (a == b) continue;
+                up[std::max(a, b)] = std::min(a, b);
+                if (--fans == 1) return false;
+            }
+        return fans > 1;
+    }
     near.clear();  // (neighbour, corner) as neighbour << 32 | corner
     for (std::uint32_t j = 0; j < d; ++j) {
         const std::uint32_t c = star[j];
