@@ -281,7 +281,7 @@ std::vector<std::uint32_t> edge_pass(const TriangleMesh& mesh, const std::vector
             for (std::uint32_t k = b; k < end; ++k) {
                 const std::uint32_t h = eg.halfedges[k];
                 if (source(mesh, h) == v0) ++forward;
-                faces.unite(h0 / 3, h / 3);
+                if (k > b) faces.unite(h0 / 3, h / 3);
             }
             const std::uint32_t valence = end - b;
             std::uint8_t fl = 0;
