@@ -209,7 +209,7 @@ TEST_CASE("selfx fast path: random jittered, folded surfaces agree with the refe
                 if (rng.below(4) == 0) z = 0.0;
                 m.vertices.push_back(scaled({i + rng.integer(0, 3) * 0.125, double(j), z}, s));
             }
-        auto id = [k](int i, int j) { return std::uint32_t(i * (k + 1) + j); };
+        auto id = [&](int i, int j) { return std::uint32_t(i * (k + 1) + j); };
         for (int i = 0; i < k; ++i)
             for (int j = 0; j < k; ++j) {
                 if (rng.below(2)) {
