@@ -29,7 +29,16 @@
 // listed pairs the smallest found, so the report is the same for any thread
 // count and any band size.
 //
-// Pair test: brep_intersect_pair.cpp (exact, orient3d / orient2d).
+// Cost: O(n) for the plan and the entries (kMaxEntriesPerTriangle of
+// brep_intersect_plan.cpp per triangle on average), a radix sort per band,
+// and per cell the pairs of its entries: O(n + pairs in shared cells),
+// which on meshes whose triangles are of similar size is O(n) (a few
+// triangles per cell).
+//
+// Pair test: brep_intersect_pair.cpp (exact, orient3d / orient2d), on
+// triangles prepared once per band (selfx::PairTriangle: corners, rounded
+// plane minors for a filtered orient3d against each triangle's plane, x keys
+// for the shared-corner test).
 #include <algorithm>
 #include <cassert>
 #include <cmath>

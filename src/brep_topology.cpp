@@ -7,12 +7,16 @@
 //   - the halfedges of usable faces grouped by undirected edge (CSR, edges
 //     in (min, max) vertex order, halfedges ascending: the grouping of
 //     build_halfedges), by a counting sort on the lower endpoint and small
-//     sorts of each bucket by the upper one;
+//     sorts of each bucket by the upper one (as 64-bit keys upper << 32 |
+//     halfedge, so each upper endpoint is read once);
 //   - the corners (= outgoing halfedges) of usable faces grouped by vertex.
 // Fans are found per vertex: two corners at v are in one fan when their
 // faces share an edge at v, i.e. a neighbour w (a face with distinct
 // vertices has the edge {v, w} when it has both), so a small union-find
-// over the vertex's corners replaces one over all 3F corners.
+// over the vertex's corners replaces one over all 3F corners; a star of at
+// most kSmallStar corners compares its corners pair by pair (a bounded
+// O(d^2), no sort), a larger one sorts its (neighbour, corner) keys:
+// O(d log d) per vertex, O(F log F) at worst in all.
 //
 // Threads: the exact degeneracy tests, the bucket sorts, the coordinate
 // sort, the fans and the vertices per component run over disjoint ranges,
