@@ -7,12 +7,16 @@
 //   - the halfedges of usable faces grouped by undirected edge (CSR, edges
 //     in (min, max) vertex order, halfedges ascending: the grouping of
 //     build_halfedges), by a counting sort on the lower endpoint and small
-//     sorts of each bucket by the upper one;
+//     sorts of each bucket by the upper one (as 64-bit keys upper << 32 |
+//     halfedge, so each upper endpoint is read once);
 //   - the corners (= outgoing halfedges) of usable faces grouped by vertex.
 // Fans are found per vertex: two corners at v are in one fan when their
 // faces share an edge at v, i.e. a neighbour w (a face with distinct
 // vertices has the edge {v, w} when it has both), so a small union-find
-// over the vertex's corners replaces one over all 3F corners.
+// over the vertex's corners replaces one over all 3F corners; a star of at
+// most kSmallStar corners compares its corners pair by pair (a bounded
+// O(d^2), no sort), a larger one sorts its (neighbour, corner) keys:
+// O(d log d) per vertex, O(F log F) at worst in all.
 //
 // Threads: the exact degeneracy tests, the bucket sorts, the coordinate
 // sort, the fans and the vertices per component run over disjoint ranges,
@@ -198,11 +202,39 @@ std::uint32_t count_coincident(const TriangleMesh& mesh, unsigned threads) {
     return c;
 }
 
-/// Whether the corners star[b .. e) of vertex v form more than one fan
-/// (scratch: reused buffers).
+/// Stars of at most this many corners are joined pair by pair (O(d^2),
+/// cheaper than sorting for the few corners of a typical vertex).
+constexpr std::uint32_t kSmallStar = 12;
+
+/// Whether the corners star[b .. e) of vertex v form more than one fan:
+/// corners sharing a neighbour (a face's next or previous vertex) are in
+/// one fan (scratch: reused buffers).
 bool is_pinched(const TriangleMesh& mesh, const std::uint32_t* star, std::uint32_t d,
                 std::vector<std::uint64_t>& near, std::vector<std::uint32_t>& parent) {
     if (d < 2) return false;
+    if (d <= kSmallStar) {  // every pair of corners compared: no sort
+        std::uint32_t next[kSmallStar], prev[kSmallStar], up[kSmallStar];
+        for (std::uint32_t j = 0; j < d; ++j) {
+            const std::uint32_t c = star[j];
+            next[j] = target(mesh, c);
+            prev[j] = source(mesh, c % 3 == 0 ? c + 2 : c - 1);  // previous halfedge's start
+            up[j] = j;
+        }
+        auto root = [&up](std::uint32_t x) {
+            while (up[x] != x) x = up[x] = up[up[x]];
+            return x;
+        };
+        std::uint32_t fans = d;
+        for (std::uint32_t j = 1; j < d; ++j)
+            for (std::uint32_t k = 0; k < j; ++k) {
+                if (next[j] != next[k] && next[j] != prev[k] && prev[j] != next[k] && prev[j] != prev[k]) continue;
+                const std::uint32_t a = root(j), b = root(k);
+                if (a == b) continue;
+                up[std::max(a, b)] = std::min(a, b);
+                if (--fans == 1) return false;
+            }
+        return fans > 1;
+    }
     near.clear();  // (neighbour, corner) as neighbour << 32 | corner
     for (std::uint32_t j = 0; j < d; ++j) {
         const std::uint32_t c = star[j];
@@ -253,7 +285,7 @@ std::vector<std::uint32_t> edge_pass(const TriangleMesh& mesh, const std::vector
             for (std::uint32_t k = b; k < end; ++k) {
                 const std::uint32_t h = eg.halfedges[k];
                 if (source(mesh, h) == v0) ++forward;
-                faces.unite(h0 / 3, h / 3);
+                if (k > b) faces.unite(h0 / 3, h / 3);
             }
             const std::uint32_t valence = end - b;
             std::uint8_t fl = 0;
