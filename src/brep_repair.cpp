@@ -48,6 +48,11 @@
 // repair) and repair_pinches(mesh, true) do step 1b; repair_pinches(mesh)
 // does not (the plane settling asks it which in-plane edges the old rule
 // cannot split, and unites the calls there: see docs/FIDELITY.md).
+// Cost: nothing more where no edge has more than two faces; per such edge
+// one join of each end's star; per edge step 1 leaves, a few more joins
+// of its ends and of the ends of the other such edges there (O(k d log d)
+// at a vertex of d corners with k of them), and one more plan of the
+// listed vertices when some edge changes.
 //
 // Step 2, vertices. The corners at a vertex are joined through paired
 // halfedges (two-face edges are paired with their twin); every vertex whose
