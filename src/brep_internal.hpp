@@ -171,8 +171,9 @@ struct VertexStars {
     std::vector<std::uint32_t> corners;
 };
 
-/// What repair_pinches does to the mesh, deciding each listed vertex from
-/// its star alone: exactly repair_pinches' copies, order and report when
+/// What repair_pinches (PinchPairing::SeparateVoids) does to the mesh,
+/// deciding each listed vertex from its star alone: exactly its copies,
+/// order and report when
 /// every vertex it would split is listed (pinched vertices and endpoints
 /// of edges with more than two faces are enough; an edge with more than
 /// two faces is counted at its lower endpoint). O(star sizes x log).

@@ -466,9 +466,7 @@ bool update_report_after_repair(MeshReport& rep, const TopologyDefects& defects,
 
 }  // namespace detail
 
-RepairReport repair_pinches(TriangleMesh& mesh) { return repair_pinches(mesh, false); }
-
-RepairReport repair_pinches(TriangleMesh& mesh, bool across_voids) {
+RepairReport repair_pinches(TriangleMesh& mesh, PinchPairing pairing) {
     // Every vertex with its usable corners (counting sort by vertex).
     const std::uint32_t nv = static_cast<std::uint32_t>(mesh.vertices.size());
     const std::uint32_t nf = static_cast<std::uint32_t>(mesh.triangles.size());
@@ -490,7 +488,8 @@ RepairReport repair_pinches(TriangleMesh& mesh, bool across_voids) {
             if (usable(mesh.triangles[f]))
                 for (std::uint32_t i = 0; i < 3; ++i) all.corners[fill[mesh.triangles[f][i]]++] = 3 * f + i;
     }
-    const detail::PinchPlan plan = detail::plan_repair(mesh, all, across_voids);
+    const detail::PinchPlan plan =
+        detail::plan_repair(mesh, all, pairing == PinchPairing::SeparateVoids);
     detail::apply_pinch_repair(mesh, plan);
     return plan.report;
 }

@@ -111,6 +111,7 @@ std::string to_text(const MeshReport& r) {
 std::string to_json(const RepairReport& r) {
     return "{\"edges_split\":" + std::to_string(r.edges_split) +
            ",\"edges_unpaired\":" + std::to_string(r.edges_unpaired) +
+           ",\"edges_split_across_voids\":" + std::to_string(r.edges_split_across_voids) +
            ",\"vertices_split\":" + std::to_string(r.vertices_split) +
            ",\"vertices_added\":" + std::to_string(r.vertices_added) +
            ",\"first_split_vertices\":" + json_list(r.first_split_vertices) + "}";

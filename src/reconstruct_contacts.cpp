@@ -91,8 +91,11 @@ void cancel_twins(std::vector<Tri>& tris) {
     tris.resize(w);
 }
 
-/// The shared edges that repair_pinches would leave with more than two
-/// faces. The repair decides at each endpoint from the faces around it
+/// The shared edges that repair_pinches, pairing across the solid wedges
+/// only, would leave with more than two faces (two voids touching along
+/// the edge are such a contact: uniting the calls there gives fewer
+/// spurious pieces than the final repair's separating of the voids; see
+/// PinchPairing). The repair decides at each endpoint from the faces around it
 /// (their angles about the edge, and the fans they form), all of which
 /// come from the two slabs: so it is run on the star of both endpoints
 /// (every triangle of the two slabs at a or b) and the edge's faces are
@@ -144,7 +147,7 @@ std::vector<SharedEdge> unrepairable(const PlaneSlices& ps, const SlabBuild& bel
         for (const Tri& t : tris) star.triangles.push_back({id(t[0]), id(t[1]), id(t[2])});
         const std::uint32_t sa = id(e.a), sb = id(e.b);
         const Point3 pa = star.vertices[sa], pb = star.vertices[sb];
-        (void)repair_pinches(star);
+        (void)repair_pinches(star, PinchPairing::SolidWedgesOnly);  // see PinchPairing
         // The repair gives further fans of a vertex new copies (same point,
         // appended): the edge is split when no pair of copies of a and b
         // (the originals included) keeps more than two faces. Points are

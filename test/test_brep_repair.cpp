@@ -70,8 +70,8 @@ TEST_CASE("repair: two tetrahedra sharing one vertex") {
     CHECK(m.vertices.size() == 9);
     CHECK(m.vertices[8] == m.vertices[0]);  // the copy sits at the same point
     CHECK(rep.first_split_vertices == std::vector<std::uint32_t>{0});
-    CHECK(to_json(rep) == "{\"edges_split\":0,\"edges_unpaired\":0,\"vertices_split\":1,"
-                          "\"vertices_added\":1,\"first_split_vertices\":[0]}");
+    CHECK(to_json(rep) == "{\"edges_split\":0,\"edges_unpaired\":0,\"edges_split_across_voids\":0,"
+                          "\"vertices_split\":1,\"vertices_added\":1,\"first_split_vertices\":[0]}");
     expect_solid(m, 2);
 }
 

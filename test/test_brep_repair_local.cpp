@@ -192,12 +192,12 @@ void compare(const TriangleMesh& input, Seen& seen) {
     TriangleMesh want = input;
     const RepairReport want_rep = detail::repair_pinches_reference(want);
 
-    TriangleMesh old = input;  // the one-argument form is the old rule exactly
-    expect_same_repair(repair_pinches(old), want_rep);
+    TriangleMesh old = input;  // SolidWedgesOnly is the old rule exactly
+    expect_same_repair(repair_pinches(old, PinchPairing::SolidWedgesOnly), want_rep);
     CHECK(old.vertices == want.vertices);
     CHECK(old.triangles == want.triangles);
     TriangleMesh got = input;
-    const RepairReport got_rep = repair_pinches(got, true);
+    const RepairReport got_rep = repair_pinches(got);
     // The oracle is the old rule (solid wedges only): compared exactly
     // where the second pairing (across voids) does not act; where it acts,
     // the old rule must have left an edge of more than two faces that the
@@ -234,7 +234,7 @@ void compare(const TriangleMesh& input, Seen& seen) {
     CHECK(defects.pinched.size() == rep.pinched_vertices);
     CHECK(defects.nonmanifold_edges.size() == rep.nonmanifold_edges);
     const detail::PinchPlan plan = detail::plan_pinch_repair(input, defects.candidates);
-    expect_same_repair(plan.report, got_rep);  // the pipeline's path is repair_pinches(m, true)
+    expect_same_repair(plan.report, got_rep);  // the pipeline's path is repair_pinches(m)
     CHECK(plan.report.edges_split_across_voids == got_rep.edges_split_across_voids);
     TriangleMesh local = input;
     detail::apply_pinch_repair(local, plan);

@@ -102,7 +102,7 @@ RepairReport repair_and_check(const TriangleMesh& input, std::size_t components)
     const MeshReport before = check(input);
     REQUIRE(before.nonmanifold_edges + before.pinched_vertices > 0);
     TriangleMesh got = input;
-    const RepairReport rep = repair_pinches(got, true);
+    const RepairReport rep = repair_pinches(got);
     const MeshReport after = check(got);
     INFO(to_text(after));
     CHECK(after.is_closed_manifold());
@@ -162,7 +162,7 @@ TEST_CASE("void pairing: two voxel cavities sharing an edge inside a block") {
     CHECK(rep.vertices_split == 2);  // both ends: one copy per cavity
     CHECK(rep.vertices_added == 2);
     TriangleMesh got = m;
-    (void)repair_pinches(got, true);
+    (void)repair_pinches(got);
     const MeshReport r = check(got);
     CHECK(r.volume == doctest::Approx(62.0));
     int cavities = 0;
@@ -189,7 +189,7 @@ TEST_CASE("void pairing: two voxel cavities sharing an edge inside a block") {
     CHECK(r3.edges_split_across_voids == 0);
     TriangleMesh old = three, now = three;
     (void)detail::repair_pinches_reference(old);
-    (void)repair_pinches(now, true);
+    (void)repair_pinches(now);
     CHECK(now.vertices == old.vertices);
     CHECK(now.triangles == old.triangles);
 }
@@ -243,11 +243,11 @@ TEST_CASE("void pairing: the same decisions at coordinates scaled by 2^60 and 2^
         wedges({{0, 60}, {120, 180}, {240, 300}}, false, true)};
     for (const TriangleMesh& m : meshes) {
         TriangleMesh plain = m;
-        const RepairReport want = repair_pinches(plain, true);
+        const RepairReport want = repair_pinches(plain);
         for (double s : {std::ldexp(1.0, 60), std::ldexp(1.0, -60)}) {
             CAPTURE(s);
             TriangleMesh big = scaled(m, s);
-            const RepairReport got = repair_pinches(big, true);
+            const RepairReport got = repair_pinches(big);
             CHECK(got.edges_split == want.edges_split);
             CHECK(got.edges_split_across_voids == want.edges_split_across_voids);
             CHECK(got.vertices_added == want.vertices_added);
@@ -330,11 +330,11 @@ TEST_CASE("void pairing: the femur at 300 planes, slices 13 and 14, direct BG") 
     const RepairReport rep = repair_and_check(raw.value.mesh, r.value.report.mesh.components.size());
     CHECK(rep.edges_split_across_voids == 1);
     TriangleMesh same = raw.value.mesh;
-    (void)repair_pinches(same, true);
+    (void)repair_pinches(same);
     CHECK(same.vertices == r.value.mesh.vertices);  // the pipeline's repair is repair_pinches
     CHECK(same.triangles == r.value.mesh.triangles);
-    TriangleMesh old = raw.value.mesh;  // the one-argument form is the old rule
-    (void)repair_pinches(old);
+    TriangleMesh old = raw.value.mesh;  // SolidWedgesOnly is the old rule
+    (void)repair_pinches(old, PinchPairing::SolidWedgesOnly);
     CHECK(check(old).nonmanifold_edges == 1);
 }
 

@@ -212,7 +212,7 @@ struct RepairReport {
     std::uint32_t edges_split = 0;      ///< edges with > 2 faces separated into two-face edges
     std::uint32_t edges_unpaired = 0;   ///< such edges whose faces could not all be paired
     /// Of edges_split, those paired across their void wedges (two voids
-    /// touching along the edge; see repair_pinches). Not in to_json.
+    /// touching along the edge; PinchPairing::SeparateVoids).
     std::uint32_t edges_split_across_voids = 0;
     std::uint32_t vertices_split = 0;   ///< vertices whose faces formed more than one fan
     std::uint32_t vertices_added = 0;   ///< new vertex copies created by the splits
@@ -222,26 +222,35 @@ struct RepairReport {
     [[nodiscard]] std::uint32_t total() const { return edges_split + vertices_split; }
 };
 
-/// Splits non-manifold edges and pinched vertices in place. Around an edge
-/// with more than two faces the faces are sorted by angle (exactly) and each
-/// face is paired with its neighbour that bounds the same solid wedge given
-/// the faces' orientations; then every vertex whose faces form k > 1 fans
-/// (through paired or two-face edges) becomes k vertices at the same point.
-/// This form pairs across the solid wedges only (the rule the plane
-/// settling of the reconstruction asks about); see the two-argument form.
-/// New vertices are appended in a deterministic order (by vertex, then by
-/// each fan's smallest corner 3f + i); triangles keep their order and
-/// orientation. Each vertex is decided from its own star (every face around
-/// an edge at v has v), so no whole-mesh structure is built: memory is the
-/// corners grouped by vertex, 4 bytes per corner and per vertex.
-[[nodiscard]] RepairReport repair_pinches(TriangleMesh& mesh);
+/// How repair_pinches pairs the faces around an edge with more than two.
+enum class PinchPairing : std::uint8_t {
+    /// Across the solid wedges, except where that leaves more than two
+    /// faces on a copy of the edge (two voids touching along it: that
+    /// pairing joins the voids' fans at both ends); there across the void
+    /// wedges, which separates the voids and splits the ends
+    /// (brep_repair.cpp, step 1b). What reconstruct() does.
+    SeparateVoids,
+    /// Across the solid wedges only. The plane settling of the
+    /// reconstruction asks what this leaves: where two voids touch there,
+    /// uniting the slabs' calls gives fewer spurious pieces than separating
+    /// the voids (femur at 350 and 500 planes: 34 and 59 components against
+    /// 35 and 62).
+    SolidWedgesOnly,
+};
 
-/// repair_pinches; with `across_voids` (what reconstruct() does), an edge
-/// whose solid-wedge pairing leaves more than two faces on one copy (two
-/// voids touching along it: that pairing joins the voids' fans at both
-/// ends) has its faces paired across the void wedges instead, which
-/// separates the voids and splits the ends (brep_repair.cpp, step 1b).
-[[nodiscard]] RepairReport repair_pinches(TriangleMesh& mesh, bool across_voids);
+/// Splits non-manifold edges and pinched vertices in place. Around an edge
+/// with more than two faces the faces are sorted by angle (exactly) and
+/// paired with a neighbour (`pairing`: the one bounding the same solid
+/// wedge given the faces' orientations, or where that cannot make the edge
+/// manifold, the same void wedge); then every vertex whose faces form k > 1
+/// fans (through paired or two-face edges) becomes k vertices at the same
+/// point. New vertices are appended in a deterministic order (by vertex,
+/// then by each fan's smallest corner 3f + i); triangles keep their order
+/// and orientation. Each vertex is decided from its own star (every face
+/// around an edge at v has v), so no whole-mesh structure is built: memory
+/// is the corners grouped by vertex, 4 bytes per corner and per vertex.
+[[nodiscard]] RepairReport repair_pinches(TriangleMesh& mesh,
+                                          PinchPairing pairing = PinchPairing::SeparateVoids);
 
 /// The repair counts as one JSON object (deterministic).
 [[nodiscard]] std::string to_json(const RepairReport& report);

@@ -138,7 +138,10 @@ int cmd_reconstruct(Args& args) {
                 static_cast<unsigned long long>(events), method.c_str());
     std::printf("bridges (triangles joining non-overlapping contours): %llu\n",
                 static_cast<unsigned long long>(bridges));
-    std::printf("pinch repairs: %u; cancelled flat caps: %llu\n", rep.pinch_repairs.total(),
+    std::printf("pinch repairs: %u (edges split %u, %u of them between touching voids; "
+                "vertices split %u); cancelled flat caps: %llu\n",
+                rep.pinch_repairs.total(), rep.pinch_repairs.edges_split,
+                rep.pinch_repairs.edges_split_across_voids, rep.pinch_repairs.vertices_split,
                 static_cast<unsigned long long>(rep.cancelled_caps));
     std::fputs(to_text(rep.mesh).c_str(), stdout);
     std::printf("time: prepare %.3f s, slabs %.3f s, assemble %.3f s, check %.3f s\n",
