@@ -21,6 +21,9 @@ namespace {
 /// Where the walk found a point.
 enum class Where { Inside, OnEdge, OnVertex, Outside };
 
+/// The next corner (and edge) of a triangle, counter-clockwise: (k + 1) % 3.
+constexpr int kNextCorner[3] = {1, 2, 0};
+
 }  // namespace
 
 void BoxFilter::set(const Box2& box) {
@@ -176,14 +179,14 @@ InsertResult DelaunayKernel::insert(VertexIndex gv, Point2 p, HalfedgeIndex hint
     for (;;) {
         ++counters.walk_steps;
         Sign s[3] = {Sign::Positive, Sign::Positive, Sign::Positive};
-        const int first = entry == kNone ? 0 : static_cast<int>((entry - 3 * t + 1) % 3);
+        // Edges from the one after the entry edge on, counter-clockwise.
+        int corner = entry == kNone ? 0 : kNextCorner[entry - 3 * t];
         bool moved = false;
-        for (int j = 0; j < 3; ++j) {
-            const int k = (first + j) % 3;
-            const HalfedgeIndex e = 3 * t + k;
+        for (int j = 0; j < 3; ++j, corner = kNextCorner[corner]) {
+            const HalfedgeIndex e = 3 * t + corner;
             if (e == entry) continue;  // p is strictly on the inner side of it
-            s[k] = filter_.orient2d(pts_[tri_[e]], pts_[tri_[next_halfedge(e)]], p, pc);
-            if (s[k] == Sign::Negative) {
+            s[corner] = filter_.orient2d(pts_[tri_[e]], pts_[tri_[next_halfedge(e)]], p, pc);
+            if (s[corner] == Sign::Negative) {
                 entry = twin_[e];
                 t = triangle_of(entry);
                 moved = true;

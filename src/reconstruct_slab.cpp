@@ -64,16 +64,15 @@ CallSide make_side(const ConformingSlice& cs, const std::vector<std::uint32_t>& 
                 local_of[g] = static_cast<std::uint32_t>(side.global.size());
                 side.global.push_back(g);
             }
-    const Triangulation dt = triangulate_subset(sub, contours);
+    Triangulation dt = triangulate_subset(sub, contours);
     side.tri.inside = label_triangles(sub, dt, contours);
     side.tri.points.reserve(side.global.size());
-    for (std::uint32_t g : side.global) {
-        side.tri.points.push_back(sub.points[g]);
-        side.tri.rank.push_back(g);  // slice ids: the order the 2D perturbation used
-    }
-    side.tri.triangles.reserve(dt.triangles.size());
-    for (std::uint32_t v : dt.triangles) side.tri.triangles.push_back(local_of[v]);
-    side.tri.halfedges = dt.halfedges;
+    for (std::uint32_t g : side.global) side.tri.points.push_back(sub.points[g]);
+    side.tri.rank = side.global;  // slice ids: the order the 2D perturbation used
+    // dt's arrays become the side's (renumbered in place, not copied).
+    for (std::uint32_t& v : dt.triangles) v = local_of[v];
+    side.tri.triangles = std::move(dt.triangles);
+    side.tri.halfedges = std::move(dt.halfedges);
     for (std::uint32_t g : side.global) local_of[g] = kNone;
     return side;
 }
