@@ -2,7 +2,9 @@
 // (mapping groups or the direct baseline) and, for each, BG or a cap,
 // producing mesh triangles with global vertex ids; then the surfacing
 // fallback: calls whose triangles cross are rebuilt as one BG call (see
-// the section above run_slab, and docs/FIDELITY.md).
+// the section above run_slab, and docs/FIDELITY.md). A call's subset
+// triangulation of a slice (make_side) goes through the slice's SideCache
+// (side_of): the other slab at the slice and the rebuilds reuse it.
 #include <algorithm>
 #include <cassert>
 #include <chrono>
