@@ -21,6 +21,7 @@
 #include "cmbg/reconstruct.hpp"
 #include "cmbg/slice.hpp"
 #include "oracle/brep_repair_reference.hpp"
+#include "test_brep_expect.hpp"
 #include "test_brep_factories.hpp"
 
 using namespace cmbg;
@@ -283,18 +284,7 @@ TEST_CASE("void pairing: the report update at huge and tiny coordinates equals a
             const MeshReport fresh = detail::check_topology(fixed, 1);
             if (!detail::update_report_after_repair(rep, defects, plan)) continue;
             ++derived;
-            CHECK(rep.vertices == fresh.vertices);
-            CHECK(rep.coincident_vertices == fresh.coincident_vertices);
-            CHECK(rep.pinched_vertices == fresh.pinched_vertices);
-            CHECK(rep.first_pinched == fresh.first_pinched);
-            CHECK(rep.volume == fresh.volume);
-            REQUIRE(rep.components.size() == fresh.components.size());
-            for (std::size_t i = 0; i < rep.components.size(); ++i) {
-                CHECK(rep.components[i].vertices == fresh.components[i].vertices);
-                CHECK(rep.components[i].manifold == fresh.components[i].manifold);
-                CHECK(rep.components[i].genus == fresh.components[i].genus);
-                CHECK(rep.components[i].volume == fresh.components[i].volume);
-            }
+            expect_same_report(rep, fresh);
         }
     CHECK(derived == 6);
 }
