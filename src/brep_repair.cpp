@@ -45,9 +45,10 @@
 // at its two ends separated that was. Every decision reads the stars of
 // the edge's two ends and the exact angular order; an edge step 1
 // separates is never changed. plan_pinch_repair (the pipeline's final
-// repair) and repair_pinches(mesh, true) do step 1b; repair_pinches(mesh)
-// does not (the plane settling asks it which in-plane edges the old rule
-// cannot split, and unites the calls there: see docs/FIDELITY.md).
+// repair) and repair_pinches with PinchPairing::SeparateVoids do step 1b;
+// with SolidWedgesOnly it does not (the plane settling asks that which
+// in-plane edges the old rule cannot split, and unites the calls there:
+// see docs/FIDELITY.md).
 // Cost: nothing more where no edge has more than two faces; per such edge
 // one join of each end's star; per edge step 1 leaves, a few more joins
 // of its ends and of the ends of the other such edges there (O(k d log d)
