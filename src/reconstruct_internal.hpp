@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -16,6 +17,13 @@
 #include "cmbg/trace.hpp"
 
 namespace cmbg::detail {
+
+using Clock = std::chrono::steady_clock;
+
+/// Seconds from t0 to now (the pipeline's stage and slab timings).
+inline double since(Clock::time_point t0) {
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+}
 
 /// A call's contours of one slice, triangulated, as BG's SliceTriangulation,
 /// with the slice vertex id of every local vertex (make_side).

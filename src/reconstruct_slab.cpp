@@ -7,7 +7,6 @@
 // (side_of): the other slab at the slice and the rebuilds reuse it.
 #include <algorithm>
 #include <cassert>
-#include <chrono>
 #include <tuple>
 
 #include "cmbg/bg.hpp"
@@ -436,7 +435,7 @@ struct SlabRun {
 
 Error run_slab(const PreparedSlice* lo, const PreparedSlice* hi, int lower_index,
                const ReconstructOptions& options, SlabReport& report, SlabBuild& out) {
-    const auto t0 = std::chrono::steady_clock::now();
+    const Clock::time_point t0 = Clock::now();
     const SlabRun run(lo, hi);
     report.lower = lower_index;
     out = SlabBuild{};
@@ -448,7 +447,7 @@ Error run_slab(const PreparedSlice* lo, const PreparedSlice* hi, int lower_index
             out.calls.push_back(BuiltCall{a, b, {0}, {}});
             surface_call(lo, hi, a, b, scratch, report, out.calls[0].tris, trace, 0);
         }
-        report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        report.seconds = since(t0);
         return Error{};
     }
     const SliceRegions empty_regions;
@@ -487,7 +486,7 @@ Error run_slab(const PreparedSlice* lo, const PreparedSlice* hi, int lower_index
     }
     if (settle_slab(lo, hi, built, scratch, &report.crossing_pairs))
         recount(lo, hi, options, scratch, report, out);
-    report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    report.seconds = since(t0);
     return Error{};
 }
 

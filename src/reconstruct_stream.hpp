@@ -2,19 +2,11 @@
 // not installed): slices prepared, slabs built, planes settled on the threads.
 #pragma once
 
-#include <chrono>
 #include <vector>
 
 #include "reconstruct_internal.hpp"
 
 namespace cmbg::detail {
-
-using Clock = std::chrono::steady_clock;
-
-/// Seconds from t0 to now.
-inline double since(Clock::time_point t0) {
-    return std::chrono::duration<double>(Clock::now() - t0).count();
-}
 
 /// What the stream leaves for the assembly.
 struct StreamOutput {
