@@ -32,6 +32,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <memory>
 
 namespace cmbg {
@@ -205,9 +207,28 @@ double max_abs3(std::initializer_list<Point3> pts) {
     return m;
 }
 
-Point2 scaled(Point2 p, int s) { return {std::ldexp(p.x, s), std::ldexp(p.y, s)}; }
+/// x * 2^s, as std::ldexp(x, s) gives it: a product with the power of two
+/// when that is a normal double (the same correctly rounded value, without
+/// the library call: 12 of them per orient3d were a fifth of its exact stage).
+struct PowerOfTwo {
+    double factor = 0.0;  ///< 2^s, or 0 when 2^s is not a normal double
+    int s = 0;
+    explicit PowerOfTwo(int e) : s(e) {
+        if (e >= -1022 && e <= 1023) {
+            const std::uint64_t bits = static_cast<std::uint64_t>(e + 1023) << 52;
+            std::memcpy(&factor, &bits, sizeof factor);
+        }
+    }
+    double operator()(double x) const { return factor != 0.0 ? x * factor : std::ldexp(x, s); }
+};
+
+Point2 scaled(Point2 p, int s) {
+    const PowerOfTwo f(s);
+    return {f(p.x), f(p.y)};
+}
 Point3 scaled(const Point3& p, int s) {
-    return {std::ldexp(p.x, s), std::ldexp(p.y, s), std::ldexp(p.z, s)};
+    const PowerOfTwo f(s);
+    return {f(p.x), f(p.y), f(p.z)};
 }
 
 /// Exact 2x2 minor  px*qy - qx*py  of expansions.
@@ -217,11 +238,79 @@ Exp<16> minor2(const Exp<2>& px, const Exp<2>& py, const Exp<2>& qx, const Exp<2
 
 Exp<16> lift2(const Exp<2>& x, const Exp<2>& y) { return add(mul(x, x), mul(y, y)); }
 
+// ---- the exact-difference path ----------------------------------------
+//
+// Every determinant here is one of the differences of the points to the
+// last one. When each difference is an exact double (Sterbenz's lemma
+// makes that the rule for nearby points: a - b is exact when b/2 <= a <=
+// 2b) the determinant of the differences themselves is the exact value,
+// and its expansions start from one component instead of two: no
+// rescaling, no width check, a quarter of the components. That needs the
+// arithmetic to stay exact without the rescaling: a difference is zero or
+// of magnitude in [2^-L, 2^L] with L = 1074 / degree - 52 rounded down to a
+// round number, so every error term of a product of `degree` differences
+// is a multiple of 2^-1074 or more (each difference is a multiple of
+// 2^-(L+52)), and every value stays far below overflow and below split()'s
+// limit. Otherwise the general path decides (rescaled, two-component
+// differences).
+
+/// out[i] = a[i] - b[i] for i < n, and whether every difference is exact and
+/// zero or of magnitude in [2^-max_exp, 2^max_exp].
+bool exact_differences(const double* a, const double* b, int n, int max_exp, double* out) {
+    const double hi = std::ldexp(1.0, max_exp), lo = std::ldexp(1.0, -max_exp);
+    for (int i = 0; i < n; ++i) {
+        double x, y;
+        two_diff(a[i], b[i], x, y);
+        const double m = std::fabs(x);
+        if (y != 0.0 || m > hi || (m < lo && x != 0.0) || std::isnan(x)) return false;
+        out[i] = x;
+    }
+    return true;
+}
+
+/// Magnitude limits L of the exact-difference path per degree (see above).
+constexpr int kDifferenceExp2 = 450, kDifferenceExp3 = 300, kDifferenceExp4 = 200;
+
+/// x + y = a * b exactly (Dekker's product).
+inline void two_product(double a, double b, double& x, double& y) {
+    double bhi, blo;
+    split(b, bhi, blo);
+    two_product_presplit(a, b, bhi, blo, x, y);
+}
+
+/// a * b - c * d of doubles, exactly (at most 4 components).
+Exp<4> product_difference(double a, double b, double c, double d) {
+    double e[2], f[2];
+    two_product(a, b, e[1], e[0]);
+    two_product(c, d, f[1], f[0]);
+    f[0] = -f[0];
+    f[1] = -f[1];
+    Exp<4> out;
+    out.n = exp_sum(e, 2, f, 2, out.c);
+    return out;
+}
+
+/// e * b for one double b (at most 2 N components).
+template <int N>
+Exp<2 * N> scale(const Exp<N>& e, double b) {
+    Exp<2 * N> out;
+    out.n = exp_scale(e.c, e.n, b, out.c);
+    return out;
+}
+
 }  // namespace
 
 namespace detail {
 
 Sign orient2d_exact(Point2 a, Point2 b, Point2 c) {
+    {
+        const double p[4] = {a.x, a.y, b.x, b.y}, q[4] = {c.x, c.y, c.x, c.y};
+        double d[4];
+        if (exact_differences(p, q, 4, kDifferenceExp2, d)) {
+            const Exp<4> det = product_difference(d[0], d[3], d[2], d[1]);
+            return exp_sign(det.c, det.n);
+        }
+    }
     const double v[6] = {a.x, a.y, b.x, b.y, c.x, c.y};
     if (coordinate_bits(v, 6) > kExactBitsOrient2d) return orient2d_wide(v);
     const double m = max_abs2({a, b, c});
@@ -233,6 +322,19 @@ Sign orient2d_exact(Point2 a, Point2 b, Point2 c) {
 }
 
 Sign incircle_exact(Point2 a, Point2 b, Point2 c, Point2 d) {
+    {
+        const double p[6] = {a.x, a.y, b.x, b.y, c.x, c.y}, q[6] = {d.x, d.y, d.x, d.y, d.x, d.y};
+        double e[6];
+        if (exact_differences(p, q, 6, kDifferenceExp4, e)) {
+            const double ax = e[0], ay = e[1], bx = e[2], by = e[3], cx = e[4], cy = e[5];
+            auto lift = [](double x, double y) { return product_difference(x, x, -y, y); };  // x^2 + y^2
+            const Exp<32> ta = mul(lift(ax, ay), product_difference(bx, cy, cx, by));
+            const Exp<32> tb = mul(lift(bx, by), product_difference(cx, ay, ax, cy));
+            const Exp<32> tc = mul(lift(cx, cy), product_difference(ax, by, bx, ay));
+            const Exp<96> det = add(add(ta, tb), tc);
+            return exp_sign(det.c, det.n);
+        }
+    }
     const double v[8] = {a.x, a.y, b.x, b.y, c.x, c.y, d.x, d.y};
     if (coordinate_bits(v, 8) > kExactBitsIncircle) return incircle_wide(v);
     const double m = max_abs2({a, b, c, d});
@@ -250,6 +352,20 @@ Sign incircle_exact(Point2 a, Point2 b, Point2 c, Point2 d) {
 }
 
 Sign orient3d_exact(const Point3& a0, const Point3& b0, const Point3& c0, const Point3& d0) {
+    {
+        const double p[9] = {a0.x, a0.y, a0.z, b0.x, b0.y, b0.z, c0.x, c0.y, c0.z};
+        const double q[9] = {d0.x, d0.y, d0.z, d0.x, d0.y, d0.z, d0.x, d0.y, d0.z};
+        double e[9];
+        if (exact_differences(p, q, 9, kDifferenceExp3, e)) {
+            const double ax = e[0], ay = e[1], az = e[2], bx = e[3], by = e[4], bz = e[5];
+            const double cx = e[6], cy = e[7], cz = e[8];
+            const Exp<8> ta = scale(product_difference(bx, cy, cx, by), az);
+            const Exp<8> tb = scale(product_difference(cx, ay, ax, cy), bz);
+            const Exp<8> tc = scale(product_difference(ax, by, bx, ay), cz);
+            const Exp<24> det = add(add(ta, tb), tc);
+            return exp_sign(det.c, det.n);
+        }
+    }
     const double v[12] = {a0.x, a0.y, a0.z, b0.x, b0.y, b0.z, c0.x, c0.y, c0.z, d0.x, d0.y, d0.z};
     if (coordinate_bits(v, 12) > kExactBitsOrient3d) return orient3d_wide(v);
     const double m = max_abs3({a0, b0, c0, d0});

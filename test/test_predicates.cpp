@@ -1292,6 +1292,84 @@ TEST_CASE("dynamic range: exact when one call mixes coordinates near 1 with tiny
     }
 }
 
+TEST_CASE("exact stage: the exact-difference path and the general path, at the path's limits") {
+    // The exact stage takes a short path when every difference to the last
+    // point is an exact double of magnitude within [2^-L, 2^L] (predicates.cpp,
+    // L = 450 / 200 / 300 for orient2d / incircle / orient3d). Points around
+    // (1.5, 1.5, 1.5) have exact differences (Sterbenz), on a dyadic grid with
+    // the fourth exactly on the others' plane; the same shapes moved next to
+    // the origin and scaled by 0.3 (coordinates of both signs and full
+    // mantissas) mostly not; everything scaled by 2^k with k across the
+    // limits. Every sign must be the reference's, both paths must be taken.
+    Rng r(0x020e);
+    auto exact_diff = [](double x, double y) {
+        const double t = x - y, bv = x - t, av = t + bv;
+        return (x - av) + (bv - y) == 0.0;
+    };
+    auto in_range = [](double d, int lim) {
+        return d == 0.0 || (std::fabs(d) <= std::ldexp(1.0, lim) && std::fabs(d) >= std::ldexp(1.0, -lim));
+    };
+    int fast[3] = {0, 0, 0}, general[3] = {0, 0, 0}, bad[3] = {0, 0, 0}, zeros[3] = {0, 0, 0};
+    for (int i = 0; i < 8 * kPropertyCases; ++i) {
+        const unsigned mode = static_cast<unsigned>(r.below(3));  // 0 grid, 1 jittered, 2 near the origin
+        const int k = static_cast<int>(r.below(801)) - 400;
+        auto place = [&](double v) { return std::ldexp(mode == 2 ? (v - 1.5) * 0.3 : v, k); };
+        auto coordinate = [&]() {
+            return mode == 0 ? 1.5 + std::ldexp(static_cast<double>(r.below(513)) - 256.0, -10)
+                             : 1.5 + r.uniform(-0.25, 0.25);
+        };
+        Point3 q[4];
+        for (int j = 0; j < 3; ++j) q[j] = Point3{coordinate(), coordinate(), coordinate()};
+        if (mode != 0)
+            for (int j = 0; j < 3; ++j) q[j] = jitter(r, q[j]);
+        // the fourth on the plane of the first three (exactly so on the grid)
+        const double s = std::ldexp(static_cast<double>(r.below(9)), -3);
+        const double t = std::ldexp(static_cast<double>(r.below(9)), -3);
+        q[3] = Point3{q[0].x + s * (q[1].x - q[0].x) + t * (q[2].x - q[0].x),
+                      q[0].y + s * (q[1].y - q[0].y) + t * (q[2].y - q[0].y),
+                      q[0].z + s * (q[1].z - q[0].z) + t * (q[2].z - q[0].z)};
+        if (mode != 0 && r.below(2)) q[3] = jitter(r, q[3]);
+        for (Point3& p : q) p = {place(p.x), place(p.y), place(p.z)};
+        auto tally = [&](int kind, bool took_fast, int got, int want) {
+            (took_fast ? fast : general)[kind] += 1;
+            bad[kind] += got != want;
+            zeros[kind] += want == 0;
+        };
+        {  // orient2d of the xy of the first two and the last (on the line of
+           // the first two when t = 0)
+            const Point2 a{q[0].x, q[0].y}, b{q[1].x, q[1].y}, c{q[3].x, q[3].y};
+            const bool f = exact_diff(a.x, c.x) && exact_diff(a.y, c.y) && exact_diff(b.x, c.x) &&
+                           exact_diff(b.y, c.y) && in_range(a.x - c.x, 450) && in_range(a.y - c.y, 450) &&
+                           in_range(b.x - c.x, 450) && in_range(b.y - c.y, 450);
+            tally(0, f, to_int(cmbg::detail::orient2d_exact(a, b, c)), ref::orient2d(a, b, c));
+        }
+        {  // incircle of four xy points
+            const Point2 p4[4] = {{q[0].x, q[0].y}, {q[1].x, q[1].y}, {q[2].x, q[2].y}, {q[3].x, q[3].y}};
+            bool f = true;
+            for (int j = 0; j < 3; ++j)
+                f = f && exact_diff(p4[j].x, p4[3].x) && exact_diff(p4[j].y, p4[3].y) &&
+                    in_range(p4[j].x - p4[3].x, 200) && in_range(p4[j].y - p4[3].y, 200);
+            tally(1, f, to_int(cmbg::detail::incircle_exact(p4[0], p4[1], p4[2], p4[3])),
+                  ref::incircle(p4[0], p4[1], p4[2], p4[3]));
+        }
+        {
+            bool f = true;
+            for (int j = 0; j < 3; ++j)
+                for (double Point3::*m : {&Point3::x, &Point3::y, &Point3::z})
+                    f = f && exact_diff(q[j].*m, q[3].*m) && in_range(q[j].*m - q[3].*m, 300);
+            tally(2, f, to_int(cmbg::detail::orient3d_exact(q[0], q[1], q[2], q[3])),
+                  ref::orient3d(q[0], q[1], q[2], q[3]));
+        }
+    }
+    for (int kind = 0; kind < 3; ++kind) {
+        CAPTURE(kind);
+        CHECK(bad[kind] == 0);
+        CHECK(fast[kind] > kPropertyCases);
+        CHECK(general[kind] > kPropertyCases);
+        CHECK(zeros[kind] > kPropertyCases / 8);
+    }
+}
+
 TEST_CASE("regression: the filter does not trust underflowed products times huge factors") {
     // Shewchuk's error bounds assume no underflow. Here b.x*c.y and c.x*b.y
     // are subnormal (2.51 and 2.49 units of 2^-1074, rounded to 3 and 2);
