@@ -41,6 +41,10 @@
 // some order, so orient(a, b, p, q) = +-plane_side(T, q)). The nine corner
 // comparisons start with a mask of equal x keys (selfx::coord_key: integers
 // equal iff the coordinates are the same in the sense of point_same).
+// Where the filter is uncertain (nearly coplanar neighbours, which sliced
+// meshes are full of), a projection certificate ("apart in projection"
+// below) settles most pairs before the exact stage: femur500's check 1.05 G
+// -> 0.56 G instructions, its exact orient3d calls 318k -> ~25k.
 #include <algorithm>
 #include <cmath>
 #include <utility>
@@ -236,8 +240,8 @@ namespace {
     return orient(t.p[0], t.p[1], t.p[2], d);
 }
 
-/// plane_side, inlined into the pair test.
-inline int side(const PairTriangle& t, const Point3& d) {
+/// The filter of plane_side: true (and out set) when its sign is certain.
+inline bool side_filter(const PairTriangle& t, const Point3& d, int& out) {
     const double wx = t.p[0].x - d.x, wy = t.p[0].y - d.y, wz = t.p[0].z - d.z;
     const double det = wx * t.n[0] + wy * t.n[1] + wz * t.n[2];
     const double ax = std::fabs(wx), ay = std::fabs(wy), az = std::fabs(wz);
@@ -245,8 +249,60 @@ inline int side(const PairTriangle& t, const Point3& d) {
     Sign s;
     // Underflow as in orient3d: 3 final products, 6 minor products times
     // their multiplier's magnitude.
-    if (detail::filter_sign(det, permanent, detail::kOrient3dBound, 1.0 + (ax + ay + az), s)) return to_int(s);
-    return plane_side_exact(t, d);
+    if (!detail::filter_sign(det, permanent, detail::kOrient3dBound, 1.0 + (ax + ay + az), s)) return false;
+    out = to_int(s);
+    return true;
+}
+
+/// plane_side, inlined into the pair test.
+inline int side(const PairTriangle& t, const Point3& d) {
+    int s;
+    return side_filter(t, d, s) ? s : plane_side_exact(t, d);
+}
+
+// ---- apart in projection --------------------------------------------------
+//
+// When a plane side is uncertain (a sliced mesh gives many nearly coplanar
+// neighbours, and exactly coplanar ones: femur500, 318k exact orient3d
+// calls), a cheaper certificate often settles the pair first: projected on
+// a coordinate plane in which T keeps its area, the projection is one to one
+// on T's plane, so a point of T and U projects to a point of T' and U'. If
+// T' and U' meet only where the shared corners project, T and U meet only
+// there too, and the pair is disjoint beyond its shared corners whatever the
+// plane sides are. Only ever a "no": when the projections overlap, the
+// exact plane sides decide as before (the same answers, the oracle's).
+
+/// Whether the projections of T = (t[0], t[1], t[2]) and U (no shared
+/// corners) are disjoint, certainly.
+bool apart_in_projection(const PairTriangle& tt, const PairTriangle& uu) {
+    if (tt.nan || uu.nan) return false;
+    const int drop = good_projection(tt.p[0], tt.p[1], tt.p[2]);
+    return drop >= 0 && !coplanar_triangles_meet(tt.p, uu.p, drop);
+}
+
+/// Whether T = (v, a, b) and U = (v, c, d) project, in a projection keeping
+/// both areas, to triangles whose sectors at v share no direction.
+bool fans_apart_in_projection(const Point3& v, const Point3& a, const Point3& b, const Point3& c,
+                              const Point3& d) {
+    const int drop = good_projection(v, a, b);
+    if (drop < 0) return false;
+    if (orient2d(project(v, drop), project(c, drop), project(d, drop)) == Sign::Zero) return false;
+    return !coplanar_fans_meet(v, a, b, c, d, drop);
+}
+
+/// Whether the triangle of shared edge t[i0] t[i1] and third corner p and
+/// U's third corner q project, with T's area kept, to opposite sides of the
+/// edge (then they cannot lie on one side of it in a common plane).
+bool edge_apart_in_projection(const PairTriangle& tt, int i0, int i1, const Point3& q) {
+    const Point3& a = tt.p[i0];
+    const Point3& b = tt.p[i1];
+    const Point3& p = tt.p[3 - i0 - i1];
+    const int drop = good_projection(a, b, p);
+    if (drop < 0) return false;
+    const Point2 a2 = project(a, drop), b2 = project(b, drop);
+    const int sp = to_int(orient2d(a2, b2, project(p, drop)));
+    const int sq = to_int(orient2d(a2, b2, project(q, drop)));
+    return sp * sq < 0;
 }
 
 /// Corner i + 1 and i + 2 (mod 3).
@@ -260,7 +316,14 @@ constexpr int kNext[3] = {1, 2, 0}, kPrev[3] = {2, 0, 1};
     const Point3(&t)[3] = tt.p;
     const Point3(&u)[3] = uu.p;
     const int a = kNext[i], b = kPrev[i], c = kNext[j], d = kPrev[j];
-    const int st_a = side(uu, t[a]), st_b = side(uu, t[b]);
+    int st_a = 0, st_b = 0;
+    const bool known_a = side_filter(uu, t[a], st_a), known_b = side_filter(uu, t[b], st_b);
+    if (known_a && known_b && st_a != 0 && st_a == st_b) return false;
+    if (!(known_a && known_b)) {
+        if (!tt.nan && !uu.nan && fans_apart_in_projection(u[j], u[c], u[d], t[a], t[b])) return false;
+        if (!known_a) st_a = plane_side_exact(uu, t[a]);
+        if (!known_b) st_b = plane_side_exact(uu, t[b]);
+    }
     if (st_a != 0 && st_a == st_b) return false;
     if (st_a == 0 && st_b == 0)  // T lies in U's plane: coplanar
         return coplanar_fans_meet(t[i], t[a], t[b], u[c], u[d], good_projection(t[0], t[1], t[2]));
@@ -285,10 +348,18 @@ constexpr int kNext[3] = {1, 2, 0}, kPrev[3] = {2, 0, 1};
     const Point3(&u)[3] = uu.p;
     // Signs of U's corners against T's plane (su) and of T's against U's (st).
     int su[3], st[3];
-    for (int j = 0; j < 3; ++j) su[j] = side(tt, u[j]);
-    if (one_side(su)) return false;
-    for (int k = 0; k < 3; ++k) st[k] = side(uu, t[k]);
-    if (one_side(st)) return false;
+    bool known = true;
+    for (int j = 0; j < 3; ++j) known = side_filter(tt, u[j], su[j]) && known;
+    if (known && one_side(su)) return false;
+    for (int k = 0; k < 3; ++k) known = side_filter(uu, t[k], st[k]) && known;
+    if (known && one_side(st)) return false;
+    if (!known) {
+        if (apart_in_projection(tt, uu)) return false;
+        for (int j = 0; j < 3; ++j) su[j] = side(tt, u[j]);
+        if (one_side(su)) return false;
+        for (int k = 0; k < 3; ++k) st[k] = side(uu, t[k]);
+        if (one_side(st)) return false;
+    }
     if (st[0] == 0 && st[1] == 0 && st[2] == 0)
         return coplanar_triangles_meet(t, u, good_projection(u[0], u[1], u[2]));
     for (int k = 0; k < 3; ++k) {
@@ -309,14 +380,31 @@ bool pair_intersect(const PairTriangle& tt, const PairTriangle& uu) {
     const unsigned rest = m & (m - 1);
     if (rest == 0) {  // one shared corner: the cheap exit first
         const int i = kRow[k0], j = kColumn[k0];
-        const int su_c = side(tt, uu.p[kNext[j]]), su_d = side(tt, uu.p[kPrev[j]]);
+        const Point3& c = uu.p[kNext[j]];
+        const Point3& d = uu.p[kPrev[j]];
+        int su_c = 0, su_d = 0;
+        const bool known_c = side_filter(tt, c, su_c), known_d = side_filter(tt, d, su_d);
+        if (known_c && known_d && su_c != 0 && su_c == su_d) return false;
+        if (!(known_c && known_d)) {
+            if (!tt.nan && !uu.nan &&
+                fans_apart_in_projection(tt.p[i], tt.p[kNext[i]], tt.p[kPrev[i]], c, d))
+                return false;
+            if (!known_c) su_c = plane_side_exact(tt, c);
+            if (!known_d) su_d = plane_side_exact(tt, d);
+        }
         if (su_c != 0 && su_c == su_d) return false;
         return shared_corner_meet(tt, uu, i, j, su_c, su_d);
     }
     if ((rest & (rest - 1)) != 0) return true;  // the same triangle twice
     const int k1 = __builtin_ctz(rest);
     const int j0 = kColumn[k0], j1 = kColumn[k1];
-    if (side(tt, uu.p[3 - j0 - j1]) != 0) return false;  // = +-orient(a, b, p, q)
+    const Point3& q = uu.p[3 - j0 - j1];
+    int sq = 0;  // = +-orient(a, b, p, q)
+    if (!side_filter(tt, q, sq)) {
+        if (!tt.nan && !uu.nan && edge_apart_in_projection(tt, kRow[k0], kRow[k1], q)) return false;
+        sq = plane_side_exact(tt, q);
+    }
+    if (sq != 0) return false;
     return shared_edge_meet(tt, uu, kRow[k0], kRow[k1], j0, j1);
 }
 

@@ -252,4 +252,74 @@ TEST_CASE("selfx fast path: random jittered, folded surfaces agree with the refe
     CHECK(hits > 200);
 }
 
+TEST_CASE("selfx fast path: nearly coplanar neighbours, as a sliced mesh gives, agree with the reference") {
+    // A finely cut slanted plane with rounded (non-dyadic) coordinates: most
+    // neighbours are coplanar up to rounding, so the plane-side filter is
+    // often uncertain and the pair test first tries its projection
+    // certificates (brep_intersect_pair.cpp, "apart in projection") before
+    // the exact stage. Some vertices lie exactly on the grid's plane
+    // z = 0 rows, some triangles are folded back over their neighbour, a
+    // second sheet crosses the first: every pair must answer as the
+    // reference does, with both answers present.
+    Rng rng{2027};
+    std::uint64_t uncertain = 0, hits = 0, pairs = 0;
+    for (int round = 0; round < 6; ++round) {
+        CAPTURE(round);
+        const double s = kScales[round % 3];
+        const int k = 9;
+        TriangleMesh m;
+        auto height = [](double x, double y) { return 0.3 * x + 0.7 * y + 0.1; };
+        for (int i = 0; i <= k; ++i)
+            for (int j = 0; j <= k; ++j) {
+                const double x = (i + 0.1 * rng.uniform(0, 1)) / 3.0, y = (j + 0.1 * rng.uniform(0, 1)) / 7.0;
+                m.vertices.push_back(scaled({x, y, height(x, y)}, s));
+            }
+        auto id = [&](int i, int j) { return std::uint32_t(i * (k + 1) + j); };
+        for (int i = 0; i < k; ++i)
+            for (int j = 0; j < k; ++j) {
+                m.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+                if (rng.below(6) == 0)  // folded back over its neighbour: coplanar, one side
+                    m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i + 1, j)});
+                else
+                    m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+            }
+        // A second sheet, nearly the same plane lifted by a few ulps of z, crossing it where it tilts.
+        const std::uint32_t base = std::uint32_t(m.vertices.size());
+        for (int i = 0; i <= 4; ++i)
+            for (int j = 0; j <= 4; ++j) {
+                const double x = (2 * i + 0.5) / 3.0, y = (2 * j + 0.5) / 7.0;
+                const double z = height(x, y) + (i - 2) * 1e-15 * (1 + x + y);
+                m.vertices.push_back(scaled({x, y, z}, s));
+            }
+        for (int i = 0; i < 4; ++i)
+            for (int j = 0; j < 4; ++j) {
+                auto b = [&](int a, int c) { return base + std::uint32_t(a * 5 + c); };
+                m.triangles.push_back({b(i, j), b(i + 1, j), b(i + 1, j + 1)});
+                m.triangles.push_back({b(i, j), b(i + 1, j + 1), b(i, j + 1)});
+            }
+        for (std::uint32_t t = 0; t < m.triangles.size(); ++t) {
+            if (is_degenerate(m, t)) continue;
+            const auto& tt = m.triangles[t];
+            for (std::uint32_t u = t + 1; u < m.triangles.size(); ++u) {
+                if (is_degenerate(m, u)) continue;
+                const bool want = detail::triangles_intersect_reference(m, t, u);
+                if (want != triangles_intersect(m, t, u)) {
+                    CAPTURE(t);
+                    CAPTURE(u);
+                    FAIL("pair answer differs from the reference");
+                }
+                ++pairs;
+                hits += want;
+                PredicateCounters c;
+                for (std::uint32_t v : m.triangles[u])
+                    (void)orient3d(m.vertices[tt[0]], m.vertices[tt[1]], m.vertices[tt[2]], m.vertices[v], &c);
+                uncertain += c.orient3d_exact > 0;
+            }
+        }
+    }
+    CHECK(pairs > 50000);
+    CHECK(hits > 100);
+    CHECK(uncertain > pairs / 4);  // the filter is often uncertain: the certificates are exercised
+}
+
 }  // TEST_SUITE
