@@ -44,7 +44,7 @@
 // Where the filter is uncertain (nearly coplanar neighbours, which sliced
 // meshes are full of), a projection certificate ("apart in projection"
 // below) settles most pairs before the exact stage: femur500's check 1.05 G
-// -> 0.56 G instructions, its exact orient3d calls 318k -> ~25k.
+// -> 0.56 G instructions (its exact orient3d stage 566 M -> 46 M).
 #include <algorithm>
 #include <cmath>
 #include <utility>
