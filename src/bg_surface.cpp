@@ -99,14 +99,35 @@ struct EdgeRows {
     static constexpr std::uint32_t kShortRow = 16;
 };
 
-}  // namespace
+/// Appends the expected border of a slab surface to tails / heads: the
+/// contour halfedges (between an inside triangle and an outside one or the
+/// hull), lower ones in the inside triangle's direction, upper ones
+/// reversed; reversed again when `flip`.
+void append_contour_edges(const SliceTriangulation& lower, const SliceTriangulation& upper, bool flip,
+                          std::vector<std::uint32_t>& tails, std::vector<std::uint32_t>& heads) {
+    const std::uint32_t nlo = static_cast<std::uint32_t>(lower.points.size());
+    auto contour_edges = [&](const SliceTriangulation& t, std::uint32_t off, bool reverse) {
+        for (std::uint32_t e = 0; e < t.triangles.size(); ++e) {
+            if (!t.inside[e / 3]) continue;
+            const std::uint32_t tw = t.halfedges[e];
+            if (tw != kNone && t.inside[tw / 3]) continue;
+            const std::uint32_t a = off + t.triangles[e];
+            const std::uint32_t b = off + t.triangles[e % 3 == 2 ? e - 2 : e + 1];
+            tails.push_back(reverse != flip ? b : a);
+            heads.push_back(reverse != flip ? a : b);
+        }
+    };
+    contour_edges(lower, 0, false);
+    contour_edges(upper, nlo, true);
+}
 
-std::string check_slab_surface(const SliceTriangulation& lower, const SliceTriangulation& upper,
-                               const SlabSurface& surface) {
+/// check_slab_surface's verdict in full: the first violation in key order.
+std::string first_violation(const SliceTriangulation& lower, const SliceTriangulation& upper,
+                            const SlabSurface& surface) {
     // Directed edges in rows per tail vertex, each row sorted: O(n log d)
-    // for vertex degrees d, cheaper than one sort of all edges (this check
-    // runs on the BG calls of the pipeline until one fails). Edges are examined in the order of their keys
-    // (tail << 32 | head), so the first violation reported is the same.
+    // for vertex degrees d, cheaper than one sort of all edges. Edges are
+    // examined in the order of their keys (tail << 32 | head), so the first
+    // violation reported is the same.
     const std::uint32_t nlo = static_cast<std::uint32_t>(lower.points.size());
     const std::uint32_t nv = nlo + static_cast<std::uint32_t>(upper.points.size());
     std::vector<std::uint32_t> tails, heads;
@@ -125,19 +146,7 @@ std::string check_slab_surface(const SliceTriangulation& lower, const SliceTrian
     // direction, upper reversed.
     tails.clear();
     heads.clear();
-    auto contour_edges = [&](const SliceTriangulation& t, std::uint32_t off, bool reverse) {
-        for (std::uint32_t e = 0; e < t.triangles.size(); ++e) {
-            if (!t.inside[e / 3]) continue;
-            const std::uint32_t tw = t.halfedges[e];
-            if (tw != kNone && t.inside[tw / 3]) continue;
-            const std::uint32_t a = off + t.triangles[e];
-            const std::uint32_t b = off + t.triangles[e % 3 == 2 ? e - 2 : e + 1];
-            tails.push_back(reverse ? b : a);
-            heads.push_back(reverse ? a : b);
-        }
-    };
-    contour_edges(lower, 0, false);
-    contour_edges(upper, nlo, true);
+    append_contour_edges(lower, upper, false, tails, heads);
     EdgeRows border;
     border.build(tails, heads, nv);
     auto name = [](std::uint32_t a, std::uint32_t b) {
@@ -165,6 +174,48 @@ std::string check_slab_surface(const SliceTriangulation& lower, const SliceTrian
         for (std::uint32_t i = border.start[a]; i < border.start[a + 1]; ++i)
             if (uses.count(a, border.head[i]) == 0)
                 return "contour edge " + name(a, border.head[i]) + " is missing from the surface";
+    return "";
+}
+
+}  // namespace
+
+std::string check_slab_surface(const SliceTriangulation& lower, const SliceTriangulation& upper,
+                               const SlabSurface& surface) {
+    // The check runs on every BG call of the pipeline until one fails, so a
+    // pass is decided on one edge set: M = the surface's directed edges plus
+    // the expected border reversed. The surface is as stated (every edge
+    // once in each direction, contour edges once in theirs) exactly when
+    // every edge of M occurs once and its reverse once: a contour edge a->b
+    // meets its reverse b->a from the border, an inner edge its twin, and a
+    // duplicate, a missing twin, a contour edge used backwards or not at
+    // all each leave an edge of M without its single reverse (the border
+    // never holds both directions of an edge: they would need two inside
+    // triangles at one contour halfedge). One row build and one lookup per
+    // edge instead of two builds and up to four lookups (syn0: 153 M -> 134 M
+    // instructions); a failure is then named by first_violation, which
+    // examines the two sets apart, in key order, as before.
+    const std::uint32_t nv =
+        static_cast<std::uint32_t>(lower.points.size() + upper.points.size());
+    std::vector<std::uint32_t> tails, heads;
+    const std::size_t surface_edges = 3 * (surface.lateral.size() + surface.caps.size());
+    tails.reserve(surface_edges + surface_edges / 4);
+    heads.reserve(tails.capacity());
+    for (const auto* tris : {&surface.lateral, &surface.caps})
+        for (const auto& t : *tris)
+            for (int k = 0; k < 3; ++k) {
+                if (t[k] >= nv) return first_violation(lower, upper, surface);
+                tails.push_back(t[k]);
+                heads.push_back(t[(k + 1) % 3]);
+            }
+    append_contour_edges(lower, upper, true, tails, heads);
+    EdgeRows m;
+    m.build(tails, heads, nv);
+    for (std::uint32_t a = 0; a < nv; ++a)
+        for (std::uint32_t i = m.start[a]; i < m.start[a + 1]; ++i) {
+            const std::uint32_t b = m.head[i];
+            if ((i > m.start[a] && m.head[i - 1] == b) || m.count(b, a) != 1)
+                return first_violation(lower, upper, surface);
+        }
     return "";
 }
 
