@@ -65,7 +65,8 @@ void cross_edge_fan(const SlabTetrahedra& slab, std::uint32_t start, std::uint32
         }
         return false;
     };
-    fan.assign(1, start);
+    fan.clear();  // clear + push_back: assign(1, x) is an out-of-line call (541k per syn0)
+    fan.push_back(start);
     const SlabTet& s = slab.tets[start];
     std::uint32_t others[2];
     int no = 0;
@@ -201,7 +202,8 @@ private:
             if (!kept_[s] || comp_[s] != kNone) continue;
             bool has_t12 = false;
             members_.clear();
-            stack_.assign(1, s);
+            stack_.clear();
+            stack_.push_back(s);
             comp_[s] = s;
             while (!stack_.empty() && !has_t12) {
                 const std::uint32_t i = stack_.back();
