@@ -6,8 +6,13 @@
 // incircle_sos (vertex ids as perturbation indices) for real flips. Both go
 // through the box filter first (BoxFilter, delaunay_kernel.hpp: one error
 // bound for all the points of the kernel's box instead of a permanent per
-// call), which decides only where the full filter would decide the same
-// (must_flip 431 -> 357 M instructions on syn0).
+// call), which decides only where the full filter would decide the same.
+//
+// Cost (syn0, callgrind): legalize 435 -> 327 M inclusive for 2.24 M flip
+// tests and 0.79 M flips, once the box-filtered incircle and the flip are
+// written out in its loop (the call to must_flip and the copies of its
+// points were a third of a test) and a new triangle is three stores into
+// arrays kept at their capacity instead of six push_backs.
 #include "delaunay_kernel.hpp"
 
 #include <algorithm>
@@ -62,15 +67,10 @@ VertexIndex DelaunayKernel::add_local(VertexIndex v, Point2 p) {
     return l;
 }
 
-TriangleIndex DelaunayKernel::new_triangle(VertexIndex a, VertexIndex b, VertexIndex c) {
-    const auto t = static_cast<TriangleIndex>(tri_.size() / 3);
-    tri_.push_back(a);
-    tri_.push_back(b);
-    tri_.push_back(c);
-    twin_.push_back(kNone);
-    twin_.push_back(kNone);
-    twin_.push_back(kNone);
-    return t;
+void DelaunayKernel::grow() {
+    const std::size_t size = std::max<std::size_t>(24, 2 * tri_.size());
+    tri_.resize(size);
+    twin_.resize(size);
 }
 
 bool DelaunayKernel::build(const std::vector<Point2>& points, const std::vector<VertexIndex>& order) {
@@ -90,11 +90,15 @@ bool DelaunayKernel::build(const std::vector<Point2>& points, const std::vector<
     filter_.set(box_);
     pts_.reserve(n);
     gid_.reserve(n);
+    // 2 (n + 1) - 4 triangles close n points and the ghost into a sphere.
     tri_.reserve(6 * n + 12);
     twin_.reserve(6 * n + 12);
     advise_huge_pages(pts_);
     advise_huge_pages(tri_);
     advise_huge_pages(twin_);
+    tri_.resize(tri_.capacity());
+    twin_.resize(twin_.capacity());
+    used_ = 0;
     VertexIndex a = add_local(order[0], points[order[0]]);
     VertexIndex b = add_local(order[j], points[order[j]]);
     VertexIndex c = add_local(order[k], points[order[k]]);
@@ -137,10 +141,17 @@ void DelaunayKernel::adopt(const std::vector<Point2>& points, Triangulation&& dt
     tri_ = std::move(dt.triangles);
     twin_ = std::move(dt.halfedges);
     dt = Triangulation{};
+    used_ = tri_.size();
+    // Room for the ghosts (one per hull edge) and two triangles per point
+    // still to come in the caller's id space.
+    const std::size_t hull_edges = static_cast<std::size_t>(std::count(twin_.begin(), twin_.end(), kNone));
+    const std::size_t room = used_ + 3 * hull_edges + 6 * (point_count_ > n ? point_count_ - n : 0);
+    tri_.resize(room);
+    twin_.resize(room);
     // Every hull halfedge u -> v gets its ghost (v, u, G); ghost_from[u] is
     // the ghost of the hull edge leaving u, whose G -> v side meets the
     // v -> G side of the ghost of the next hull edge.
-    const auto real_halfedges = static_cast<HalfedgeIndex>(tri_.size());
+    const auto real_halfedges = static_cast<HalfedgeIndex>(used_);
     std::vector<TriangleIndex> ghost_from(n, kNone);
     for (HalfedgeIndex e = 0; e < real_halfedges; ++e) {
         if (twin_[e] != kNone) continue;
@@ -149,7 +160,7 @@ void DelaunayKernel::adopt(const std::vector<Point2>& points, Triangulation&& dt
         link(e, 3 * g);
         ghost_from[u] = g;
     }
-    for (TriangleIndex g = real_halfedges / 3; g < tri_.size() / 3; ++g) {
+    for (TriangleIndex g = real_halfedges / 3; g < used_ / 3; ++g) {
         const VertexIndex v = tri_[3 * g];  // the hull edge is u -> v
         assert(ghost_from[v] != kNone);
         link(3 * g + 2, 3 * ghost_from[v] + 1);
@@ -301,62 +312,88 @@ void DelaunayKernel::split_edge(HalfedgeIndex e, VertexIndex p) {
     last_ = triangle_of(e);
 }
 
-bool DelaunayKernel::must_flip(HalfedgeIndex e, VertexIndex p) {
-    // e = a -> b has apex p; its twin lies in T2 = (b, a, q). Flip iff p is
-    // inside T2's circle (for a ghost T2: strictly beyond its hull edge).
-    const HalfedgeIndex f = twin_[e];
-    const VertexIndex a = tri_[e], b = tri_[next_halfedge(e)], q = tri_[prev_halfedge(f)];
-    PredicateCounters* pc = &counters.predicates;
-    if (q == kGhost) return false;  // T1 = (a, b, p) is real: p is inside the hull
+bool DelaunayKernel::must_flip_hull(VertexIndex a, VertexIndex b, VertexIndex q, VertexIndex p) {
     // Points exactly on the hull line but outside the hull edge keep that
     // edge (collinear hull vertices); a point on the edge itself was split
     // into it by the walk, so "strictly beyond" is the whole test.
+    PredicateCounters* pc = &counters.predicates;
     if (a == kGhost) return filter_.orient2d(pts_[q], pts_[b], pts_[p], pc) == Sign::Positive;
-    if (b == kGhost) return filter_.orient2d(pts_[a], pts_[q], pts_[p], pc) == Sign::Positive;
-    // incircle_sos split in two: the box filter, the inline filter (and
-    // exact stage), then the perturbation only for an exact tie.
+    return filter_.orient2d(pts_[a], pts_[q], pts_[p], pc) == Sign::Positive;
+}
+
+bool DelaunayKernel::must_flip_exact(VertexIndex a, VertexIndex b, VertexIndex q, VertexIndex p) {
+    // incircle_sos split in two: the full filter (and exact stage), then
+    // the perturbation only for an exact tie.
+    PredicateCounters* pc = &counters.predicates;
     const Point2 pb = pts_[b], pa = pts_[a], pq = pts_[q], pp = pts_[p];
-    const Sign s = filter_.incircle(pb, pa, pq, pp, pc);
+    const Sign s = cmbg::incircle(pb, pa, pq, pp, pc);
     if (s != Sign::Zero) return s == Sign::Positive;
     return incircle_tiebreak(pb, pa, pq, pp, gid_[b], gid_[a], gid_[q], gid_[p], pc) == Sign::Positive;
 }
 
-void DelaunayKernel::flip(HalfedgeIndex e) {
+void DelaunayKernel::legalize(VertexIndex p) {
+    // Every queued halfedge e = a -> b has apex p; its twin f lies in
+    // T2 = (b, a, q). Flip iff p is inside T2's circle (for a ghost T2:
+    // strictly beyond its hull edge). The common case, a real T2 whose sign
+    // the box filter settles, is written out here (the incircle of
+    // BoxFilter::incircle(pb, pa, pq, pp)); the hull and the undecided calls
+    // go out of line. Nothing here reallocates the arrays read in place.
+    //
     //        p                       p
     //      /   \                   / | \ .
-    //     / T1  \    flip a-b     /  |  \       T1' = (p, a, q)
-    //    a ----- b   ======>     a T1'|T2' b     T2' = (q, b, p)
+    //     / T1  \    flip a-b     /  |  \       T1' = (a, q, p)
+    //    a ----- b   ======>     a T1'|T2' b     T2' = (b, p, q)
     //     \ T2  /                 \  |  /
     //      \   /                   \ | /
     //        q                       q       (halfedge e keeps vertex a)
-    const HalfedgeIndex f = twin_[e];
-    const HalfedgeIndex e1 = next_halfedge(e), e2 = prev_halfedge(e);
-    const HalfedgeIndex f1 = next_halfedge(f), f2 = prev_halfedge(f);
-    const VertexIndex a = tri_[e], b = tri_[e1], p = tri_[e2], q = tri_[f2];
-    const HalfedgeIndex he1 = twin_[e1], hf1 = twin_[f1];
-    tri_[e1] = q;
-    tri_[f1] = p;
-    link(e, hf1);
-    link(f, he1);
-    link(e1, f1);
-    set_vertex_edge(a, e);
-    set_vertex_edge(b, f);
-    set_vertex_edge(p, f1);
-    set_vertex_edge(q, e1);
-    ++counters.flips;
-}
-
-void DelaunayKernel::legalize(VertexIndex p) {
+    const Point2 pp = pts_[p];
+    const Point2* pts = pts_.data();
+    VertexIndex* tri = tri_.data();
+    HalfedgeIndex* twin = twin_.data();
+    const double err = filter_.incircle_err;
     while (!stack_.empty()) {
         const HalfedgeIndex e = stack_.back();
         stack_.pop_back();
-        if (!must_flip(e, p)) continue;
-        if (track_) {
-            removed_.push_back(vertex(e));
-            removed_.push_back(vertex(next_halfedge(e)));
+        const HalfedgeIndex f = twin[e];
+        const HalfedgeIndex e1 = next_halfedge(e), f1 = next_halfedge(f), f2 = prev_halfedge(f);
+        const VertexIndex a = tri[e], b = tri[e1], q = tri[f2];
+        assert(tri[prev_halfedge(e)] == p);
+        if (q == kGhost) continue;  // T1 = (a, b, p) is real: p is inside the hull
+        bool flip;
+        if (a == kGhost || b == kGhost) {
+            flip = must_flip_hull(a, b, q, p);
+        } else {
+            const double adx = pts[b].x - pp.x, ady = pts[b].y - pp.y;
+            const double bdx = pts[a].x - pp.x, bdy = pts[a].y - pp.y;
+            const double cdx = pts[q].x - pp.x, cdy = pts[q].y - pp.y;
+            const double alift = adx * adx + ady * ady;
+            const double blift = bdx * bdx + bdy * bdy;
+            const double clift = cdx * cdx + cdy * cdy;
+            const double det = alift * (bdx * cdy - cdx * bdy) + blift * (cdx * ady - adx * cdy) +
+                               clift * (adx * bdy - bdx * ady);
+            if (std::fabs(det) > err) {
+                ++counters.predicates.incircle_calls;
+                flip = det > 0;
+            } else {
+                flip = must_flip_exact(a, b, q, p);
+            }
         }
-        const HalfedgeIndex f2 = prev_halfedge(twin_[e]);
-        flip(e);
+        if (!flip) continue;
+        if (track_) {
+            removed_.push_back(a == kGhost ? kGhost : gid_[a]);
+            removed_.push_back(b == kGhost ? kGhost : gid_[b]);
+        }
+        const HalfedgeIndex he1 = twin[e1], hf1 = twin[f1];
+        tri[e1] = q;
+        tri[f1] = p;
+        link(e, hf1);
+        link(f, he1);
+        link(e1, f1);
+        set_vertex_edge(a, e);
+        set_vertex_edge(b, f);
+        set_vertex_edge(p, f1);
+        set_vertex_edge(q, e1);
+        ++counters.flips;
         stack_.push_back(e);
         stack_.push_back(f2);
     }
@@ -469,7 +506,7 @@ void DelaunayKernel::link_edges(VertexIndex gv, std::vector<VertexIndex>& out) c
 }
 
 void DelaunayKernel::finish(Triangulation& out) {
-    const std::size_t nt = tri_.size() / 3;
+    const std::size_t nt = used_ / 3;
     std::vector<TriangleIndex> remap(nt, kNone);
     TriangleIndex count = 0;
     for (TriangleIndex t = 0; t < nt; ++t)
@@ -515,6 +552,7 @@ void DelaunayKernel::finish(Triangulation& out) {
     out.counters = counters;
     tri_.clear();
     twin_.clear();
+    used_ = 0;
     vertex_edge_.clear();
     pts_.clear();
     gid_.clear();

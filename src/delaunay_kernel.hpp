@@ -159,7 +159,23 @@ private:
     [[nodiscard]] bool is_ghost(TriangleIndex t) const {
         return tri_[3 * t] == kGhost || tri_[3 * t + 1] == kGhost || tri_[3 * t + 2] == kGhost;
     }
-    TriangleIndex new_triangle(VertexIndex a, VertexIndex b, VertexIndex c);
+    /// Appends triangle (a, b, c) with no twins yet. The arrays are kept at their capacity and used_
+    /// counts the halfedges in use, so that a new triangle is three stores
+    /// instead of six push_backs (split_triangle makes two per point).
+    TriangleIndex new_triangle(VertexIndex a, VertexIndex b, VertexIndex c) {
+        if (used_ + 3 > tri_.size()) grow();
+        const auto t = static_cast<TriangleIndex>(used_ / 3);
+        VertexIndex* v = tri_.data() + used_;
+        v[0] = a;
+        v[1] = b;
+        v[2] = c;
+        HalfedgeIndex* h = twin_.data() + used_;
+        h[0] = h[1] = h[2] = kNone;
+        used_ += 3;
+        return t;
+    }
+    /// Doubles the arrays (at least 24 halfedges).
+    void grow();
     void link(HalfedgeIndex a, HalfedgeIndex b) {
         twin_[a] = b;
         twin_[b] = a;
@@ -178,16 +194,19 @@ private:
     void split_triangle(TriangleIndex t, VertexIndex p);
     void split_edge(HalfedgeIndex e, VertexIndex p);
     void legalize(VertexIndex p);
-    [[nodiscard]] bool must_flip(HalfedgeIndex e, VertexIndex p);
-    void flip(HalfedgeIndex e);
+    /// Lawson's test of legalize() for T2 = (b, a, q) and apex p when a or b
+    /// is the ghost, and when the box filter leaves incircle undecided.
+    [[nodiscard]] bool must_flip_hull(VertexIndex a, VertexIndex b, VertexIndex q, VertexIndex p);
+    [[nodiscard]] bool must_flip_exact(VertexIndex a, VertexIndex b, VertexIndex q, VertexIndex p);
 
     std::size_t point_count_;
     bool track_;
     std::vector<Point2> pts_;   ///< local vertex -> coordinates
     std::vector<VertexIndex> gid_; ///< local vertex -> caller id (perturbation index)
     std::vector<VertexIndex> lid_; ///< caller id -> local vertex (tracking mode)
-    std::vector<VertexIndex> tri_;
-    std::vector<HalfedgeIndex> twin_;
+    std::vector<VertexIndex> tri_;     ///< [0, used_): 3 per triangle; sized to capacity
+    std::vector<HalfedgeIndex> twin_;  ///< same size as tri_
+    std::size_t used_ = 0;             ///< halfedges in use
     std::vector<HalfedgeIndex> vertex_edge_;
     std::vector<HalfedgeIndex> stack_;
     std::vector<VertexIndex> removed_;
