@@ -44,8 +44,22 @@ constexpr std::size_t kMaxCavity = 64;
 /// Rounds of "drop the points near a lost subsegment, triangulate again".
 constexpr int kMaxRepairRounds = 4;
 
+/// Per halfedge of dt: 1 when its edge is a subsegment (either way round),
+/// read by the region flood and by every cavity instead of sub.next twice.
+std::vector<std::uint8_t> subsegment_flags(const SubdividedSlice& sub, const Triangulation& dt) {
+    std::vector<std::uint8_t> seg(dt.triangles.size());
+    for (HalfedgeIndex e = 0; e < seg.size(); e += 3) {
+        const VertexIndex a = dt.triangles[e], b = dt.triangles[e + 1], c = dt.triangles[e + 2];
+        seg[e] = sub.is_subsegment(a, b);
+        seg[e + 1] = sub.is_subsegment(b, c);
+        seg[e + 2] = sub.is_subsegment(c, a);
+    }
+    return seg;
+}
+
 /// Per triangle: the contour whose polygon with holes holds it, kNone outside.
 std::vector<std::uint32_t> triangle_owners(const SubdividedSlice& sub, const Triangulation& dt,
+                                           const std::vector<std::uint8_t>& seg,
                                            const std::vector<std::uint8_t>& ccw) {
     const std::size_t nt = dt.triangle_count();
     std::vector<std::uint32_t> region(nt, kNone), owner_of_region;
@@ -60,10 +74,10 @@ std::vector<std::uint32_t> triangle_owners(const SubdividedSlice& sub, const Tri
             const TriangleIndex t = stack.back();
             stack.pop_back();
             for (HalfedgeIndex e = 3 * t; e < 3 * t + 3; ++e) {
-                const VertexIndex a = dt.triangles[e], b = dt.triangles[next_halfedge(e)];
-                if (sub.is_subsegment(a, b)) {
+                if (seg[e]) {
                     // The triangle lies left of a -> b: inside a counter-
                     // clockwise ring followed forwards, or a clockwise one backwards.
+                    const VertexIndex a = dt.triangles[e], b = dt.triangles[next_halfedge(e)];
                     const bool forwards = sub.next[a] == b;
                     const std::uint32_t c = sub.contour_of[a];
                     if (forwards == (ccw[c] != 0)) owner_of_region[r] = c;
@@ -87,40 +101,82 @@ double dist2(Point2 a, Point2 b) { return (a.x - b.x) * (a.x - b.x) + (a.y - b.y
 /// Does c stay clear of every subsegment's diametral circle in its cavity
 /// (the triangles whose circumcircle holds c), starting from triangle u?
 /// in_cavity (per triangle, all zero) marks the cavity's triangles while
-/// it grows and is all zero again on return. filter: for a box holding
-/// sub.points and c.
-bool clear_of_subsegments(const SubdividedSlice& sub, const Triangulation& dt, const BoxFilter& filter,
-                          Point2 c, TriangleIndex u, std::vector<TriangleIndex>& cavity,
+/// it grows and is all zero again on return; cavity holds them (all of
+/// them when the answer is yes). seg: subsegment_flags. filter: for a box
+/// holding sub.points and c.
+bool clear_of_subsegments(const SubdividedSlice& sub, const Triangulation& dt, const std::vector<std::uint8_t>& seg,
+                          const BoxFilter& filter, Point2 c, TriangleIndex u, std::vector<TriangleIndex>& cavity,
                           std::vector<std::uint8_t>& in_cavity) {
-    cavity.assign(1, u);
+    constexpr int kNext[3] = {1, 2, 0};
+    const VertexIndex* tri = dt.triangles.data();
+    const HalfedgeIndex* twin = dt.halfedges.data();
+    const Point2* pts = sub.points.data();
+    cavity.clear();
+    cavity.reserve(kMaxCavity + 3);  // one triangle past the limit adds at most two
+    cavity.push_back(u);
     in_cavity[u] = 1;
-    const auto grow = [&]() {
-        for (std::size_t k = 0; k < cavity.size(); ++k) {
-            if (cavity.size() > kMaxCavity) return false;
-            const TriangleIndex t = cavity[k];
-            for (HalfedgeIndex e = 3 * t; e < 3 * t + 3; ++e) {
-                const VertexIndex a = dt.triangles[e], b = dt.triangles[next_halfedge(e)];
-                if (sub.is_subsegment(a, b)) {
-                    if (dot2d(sub.points[a], sub.points[b], c) != Sign::Positive) return false;
-                    continue;
+    bool clear = true;
+    for (std::size_t k = 0; k < cavity.size() && clear; ++k) {
+        if (cavity.size() > kMaxCavity) {
+            clear = false;
+            break;
+        }
+        const HalfedgeIndex e0 = 3 * cavity[k];
+        const VertexIndex v[3] = {tri[e0], tri[e0 + 1], tri[e0 + 2]};
+        for (int i = 0; i < 3; ++i) {
+            const HalfedgeIndex e = e0 + static_cast<HalfedgeIndex>(i);
+            if (seg[e]) {
+                if (filter.dot2d(pts[v[i]], pts[v[kNext[i]]], c, nullptr) != Sign::Positive) {
+                    clear = false;
+                    break;
                 }
-                const HalfedgeIndex f = dt.halfedges[e];
-                if (f == kNone) continue;
-                const TriangleIndex g = triangle_of(f);
-                if (in_cavity[g]) continue;
-                const Point2 p = sub.points[dt.triangles[3 * g]], q = sub.points[dt.triangles[3 * g + 1]],
-                             r = sub.points[dt.triangles[3 * g + 2]];
-                if (filter.incircle(p, q, r, c, nullptr) != Sign::Negative) {  // on the circle counts
-                    cavity.push_back(g);
-                    in_cavity[g] = 1;
-                }
+                continue;
+            }
+            const HalfedgeIndex f = twin[e];
+            if (f == kNone) continue;
+            const TriangleIndex g = triangle_of(f);
+            if (in_cavity[g]) continue;
+            if (filter.incircle(pts[tri[3 * g]], pts[tri[3 * g + 1]], pts[tri[3 * g + 2]], c, nullptr) !=
+                Sign::Negative) {  // on the circle counts
+                cavity.push_back(g);
+                in_cavity[g] = 1;
             }
         }
-        return true;
-    };
-    const bool clear = grow();
+    }
     for (const TriangleIndex t : cavity) in_cavity[t] = 0;
     return clear;
+}
+
+/// locate_with(points, dt, p, start, filter's orient2d), p in the filter's
+/// box, edge by edge in the same order; strict: p lies strictly inside the
+/// triangle found, which then every walk finds, wherever it starts.
+TriangleIndex walk_to(const std::vector<Point2>& points, const Triangulation& dt, const BoxFilter& filter, Point2 p,
+                      TriangleIndex start, bool& strict) {
+    const std::size_t nt = dt.triangle_count();
+    strict = false;
+    TriangleIndex t = start;
+    HalfedgeIndex entry = kNone;  // p is strictly left of its twin, so strictly inside across it
+    for (std::size_t steps = 0; steps <= nt; ++steps) {
+        bool moved = false, zero = false;
+        for (int k = 0; k < 3; ++k) {
+            const HalfedgeIndex e = 3 * t + k;
+            if (e == entry) continue;
+            const Sign s = filter.orient2d(points[dt.triangles[e]], points[dt.triangles[next_halfedge(e)]], p, nullptr);
+            if (s == Sign::Negative) {
+                if (dt.halfedges[e] == kNone) return kNone;  // beyond a hull edge
+                entry = dt.halfedges[e];
+                t = triangle_of(entry);
+                moved = true;
+                break;
+            }
+            zero |= s == Sign::Zero;
+        }
+        if (!moved) {
+            strict = !zero;
+            return t;
+        }
+    }
+    return kNone;
 }
 
 /// An interior point taken: where, its owner contour, and the triangle of
@@ -141,6 +197,7 @@ struct Accepted {
 bool insert_into(const SubdividedSlice& sub, const std::vector<Accepted>& accepted, Triangulation& dt) {
     assert(sub.points.size() == sub.ring_point_count);
     DelaunayKernel kernel(sub.ring_point_count + accepted.size(), true);
+    kernel.record_removed(false);  // only find_edge is needed
     kernel.adopt(sub.points, std::move(dt));
     for (std::size_t i = 0; i < accepted.size(); ++i) {
         const auto id = static_cast<VertexIndex>(sub.ring_point_count + i);
@@ -178,20 +235,26 @@ void add_interior_points(const Slice& slice, ConformingSlice& cs) {
     std::vector<std::uint8_t> ccw(nc);
     for (std::size_t c = 0; c < nc; ++c)
         ccw[c] = ring_orientation(slice.contours[c].points) == Sign::Positive;
-    const std::vector<std::uint32_t> owner = triangle_owners(sub, dt0, ccw);
+    const std::vector<std::uint8_t> seg = subsegment_flags(sub, dt0);
+    const std::vector<std::uint32_t> owner = triangle_owners(sub, dt0, seg, ccw);
 
     struct Candidate {
         double radius2;
         TriangleIndex t;
     };
     std::vector<Candidate> cands;
+    std::vector<Point2> centre(dt0.triangle_count());  // of the candidates' triangles
     for (TriangleIndex t = 0; t < dt0.triangle_count(); ++t) {
         if (owner[t] == kNone) continue;
         const Point2 a = sub.points[dt0.triangles[3 * t]], b = sub.points[dt0.triangles[3 * t + 1]],
                      c = sub.points[dt0.triangles[3 * t + 2]];
         const double shortest = std::min({dist2(a, b), dist2(b, c), dist2(c, a)});
-        const double r2 = dist2(circumcenter(sub.points, dt0, t), a);
-        if (r2 > kSkinnyRatio * kSkinnyRatio * shortest) cands.push_back({r2, t});
+        const Point2 m = circumcenter(sub.points, dt0, t);
+        const double r2 = dist2(m, a);
+        if (r2 > kSkinnyRatio * kSkinnyRatio * shortest) {
+            cands.push_back({r2, t});
+            centre[t] = m;
+        }
     }
     std::sort(cands.begin(), cands.end(), [](const Candidate& x, const Candidate& y) {
         return x.radius2 > y.radius2 || (x.radius2 == y.radius2 && x.t < y.t);
@@ -201,6 +264,11 @@ void add_interior_points(const Slice& slice, ConformingSlice& cs) {
     std::vector<std::uint8_t> taken(dt0.triangle_count(), 0);
     std::vector<TriangleIndex> cavity;
     std::vector<std::uint8_t> in_cavity(dt0.triangle_count(), 0);
+    // Per triangle: the triangle holding the last point taken whose cavity
+    // it was in. A fan of slivers around one empty circle gives one
+    // candidate per sliver, all at (nearly) the centre taken first: the walk
+    // from there is one triangle, from the sliver several.
+    std::vector<TriangleIndex> near(dt0.triangle_count(), kNone);
     std::vector<Accepted> accepted;
     // The walk and the cavity test decide through the box filter of the
     // points' box (the same signs as the full predicates: the same points
@@ -210,19 +278,28 @@ void add_interior_points(const Slice& slice, ConformingSlice& cs) {
     for (const Point2 p : sub.points) box.add(p);
     BoxFilter filter;
     filter.set(box);
-    const auto filtered_orient = [&filter](Point2 a, Point2 b, Point2 c) { return filter.orient2d(a, b, c, nullptr); };
     for (const Candidate& k : cands) {
         if (accepted.size() >= budget) break;
-        const Point2 c = circumcenter(sub.points, dt0, k.t);
+        const Point2 c = centre[k.t];
         if (!std::isfinite(c.x) || !std::isfinite(c.y)) continue;
-        const TriangleIndex u = box.contains(c) ? locate_with(sub.points, dt0, c, k.t, filtered_orient)
-                                                : locate_triangle(sub.points, dt0, c, k.t);
+        // The triangle that the walk from k.t finds: the same one from
+        // anywhere when c is strictly inside it, else walk from k.t.
+        TriangleIndex u;
+        if (box.contains(c)) {
+            bool strict = false;
+            u = kNone;
+            if (near[k.t] != kNone) u = walk_to(sub.points, dt0, filter, c, near[k.t], strict);
+            if (!strict) u = walk_to(sub.points, dt0, filter, c, k.t, strict);
+        } else {
+            u = locate_triangle(sub.points, dt0, c, k.t);
+        }
         if (u == kNone || owner[u] != owner[k.t] || taken[u]) continue;
         assert(box.contains(c));  // in a triangle of dt0
         bool at_vertex = false;
         for (int i = 0; i < 3; ++i) at_vertex |= sub.points[dt0.triangles[3 * u + i]] == c;
-        if (at_vertex || !clear_of_subsegments(sub, dt0, filter, c, u, cavity, in_cavity)) continue;
+        if (at_vertex || !clear_of_subsegments(sub, dt0, seg, filter, c, u, cavity, in_cavity)) continue;
         taken[u] = 1;
+        for (const TriangleIndex t : cavity) near[t] = u;
         accepted.push_back({c, owner[k.t], u});
     }
     if (accepted.empty()) return;

@@ -52,7 +52,7 @@ void BoxFilter::set(const Box2& box) {
 }
 
 DelaunayKernel::DelaunayKernel(std::size_t point_count, bool tracking)
-    : point_count_(point_count), track_(tracking) {}
+    : point_count_(point_count), track_(tracking), record_removed_(tracking) {}
 
 VertexIndex DelaunayKernel::add_local(VertexIndex v, Point2 p) {
     const auto l = static_cast<VertexIndex>(pts_.size());
@@ -140,12 +140,12 @@ void DelaunayKernel::adopt(const std::vector<Point2>& points, Triangulation&& dt
     }
     tri_ = std::move(dt.triangles);
     twin_ = std::move(dt.halfedges);
-    dt = Triangulation{};
     used_ = tri_.size();
     // Room for the ghosts (one per hull edge) and two triangles per point
     // still to come in the caller's id space.
-    const std::size_t hull_edges = static_cast<std::size_t>(std::count(twin_.begin(), twin_.end(), kNone));
+    const std::size_t hull_edges = dt.hull.size();
     const std::size_t room = used_ + 3 * hull_edges + 6 * (point_count_ > n ? point_count_ - n : 0);
+    dt = Triangulation{};
     tri_.resize(room);
     twin_.resize(room);
     // Every hull halfedge u -> v gets its ghost (v, u, G); ghost_from[u] is
@@ -296,7 +296,7 @@ void DelaunayKernel::split_edge(HalfedgeIndex e, VertexIndex p) {
     link(f1, 3 * n2 + 2);
     link(3 * n1 + 1, he1);
     link(3 * n2 + 1, hf1);
-    if (track_) {
+    if (record_removed_) {
         removed_.push_back(gid_[a]);
         removed_.push_back(gid_[b]);
     }
@@ -379,7 +379,7 @@ void DelaunayKernel::legalize(VertexIndex p) {
             }
         }
         if (!flip) continue;
-        if (track_) {
+        if (record_removed_) {
             removed_.push_back(a == kGhost ? kGhost : gid_[a]);
             removed_.push_back(b == kGhost ? kGhost : gid_[b]);
         }
@@ -507,30 +507,43 @@ void DelaunayKernel::link_edges(VertexIndex gv, std::vector<VertexIndex>& out) c
 
 void DelaunayKernel::finish(Triangulation& out) {
     const std::size_t nt = used_ / 3;
-    std::vector<TriangleIndex> remap(nt, kNone);
-    TriangleIndex count = 0;
-    for (TriangleIndex t = 0; t < nt; ++t)
-        if (!is_ghost(t)) remap[t] = count++;
-    // Compact in place (a triangle only moves down, and remap is separate);
+    VertexIndex* tri = tri_.data();
+    HalfedgeIndex* twin = twin_.data();
+    // first[t]: the first halfedge of triangle t once the ghosts are
+    // dropped, kNone for a ghost.
+    std::vector<HalfedgeIndex> first(nt);
+    HalfedgeIndex count3 = 0;
+    for (TriangleIndex t = 0; t < nt; ++t) {
+        const VertexIndex* v = tri + 3 * t;
+        const bool ghost = (v[0] == kGhost) | (v[1] == kGhost) | (v[2] == kGhost);
+        first[t] = ghost ? kNone : count3;
+        count3 += ghost ? 0 : 3;
+    }
+    const TriangleIndex count = count3 / 3;
+    // Compact in place (a triangle only moves down, and first is separate);
     // on the way, vertex_edge[v] = the hull halfedge leaving v if any, else
     // the first halfedge leaving v, and the smallest hull vertex.
     out.vertex_edge.assign(point_count_, kNone);
+    HalfedgeIndex* vertex_edge = out.vertex_edge.data();
+    const VertexIndex* gid = gid_.data();
     VertexIndex hull_start = kNone;
     for (TriangleIndex t = 0; t < nt; ++t) {
-        if (remap[t] == kNone) continue;
-        for (int k = 0; k < 3; ++k) {
-            const HalfedgeIndex e = 3 * t + k, ne = 3 * remap[t] + k;
-            const VertexIndex v = gid_[tri_[e]];
-            tri_[ne] = v;
-            const HalfedgeIndex old = twin_[e];
-            const TriangleIndex across = remap[triangle_of(old)];
-            const HalfedgeIndex tw = across == kNone ? kNone : 3 * across + old % 3;
-            twin_[ne] = tw;
+        const HalfedgeIndex f0 = first[t];
+        if (f0 == kNone) continue;
+        for (HalfedgeIndex k = 0; k < 3; ++k) {
+            const HalfedgeIndex e = 3 * t + k, ne = f0 + k;
+            const VertexIndex v = gid[tri[e]];
+            tri[ne] = v;
+            const HalfedgeIndex old = twin[e];
+            const TriangleIndex old_t = triangle_of(old);
+            const HalfedgeIndex across = first[old_t];
+            const HalfedgeIndex tw = across == kNone ? kNone : across + (old - 3 * old_t);
+            twin[ne] = tw;
             if (tw == kNone) {
-                out.vertex_edge[v] = ne;
+                vertex_edge[v] = ne;
                 hull_start = std::min(hull_start, v);
-            } else if (out.vertex_edge[v] == kNone) {
-                out.vertex_edge[v] = ne;
+            } else if (vertex_edge[v] == kNone) {
+                vertex_edge[v] = ne;
             }
         }
     }

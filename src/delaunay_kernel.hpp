@@ -63,6 +63,20 @@ struct BoxFilter {
         }
         return cmbg::orient2d(a, b, c, counters);
     }
+    /// dot2d(a, b, c) for a, b, c in the box: two products of coordinate
+    /// differences and their sum, orient2d's evaluation up to the sign of
+    /// one product, so orient2d's bound holds (as predicates.cpp's dot2d
+    /// uses orient2d's filter).
+    [[nodiscard]] Sign dot2d(Point2 a, Point2 b, Point2 c, PredicateCounters* counters) const {
+        const double l = (a.x - c.x) * (b.x - c.x);
+        const double r = (a.y - c.y) * (b.y - c.y);
+        const double det = l + r;
+        if (det > orient2d_err || -det > orient2d_err) {
+            if (counters) ++counters->orient2d_calls;
+            return det > 0 ? Sign::Positive : Sign::Negative;
+        }
+        return cmbg::dot2d(a, b, c, counters);
+    }
     /// incircle(a, b, c, d) for a, b, c, d in the box.
     [[nodiscard]] Sign incircle(Point2 a, Point2 b, Point2 c, Point2 d, PredicateCounters* counters) const {
         const double adx = a.x - d.x, ady = a.y - d.y;
@@ -145,8 +159,11 @@ public:
     /// insertion changed. Tracking mode.
     void link_edges(VertexIndex v, std::vector<VertexIndex>& out) const;
 
-    /// Edges removed by the last insert (pairs of caller ids), tracking mode.
+    /// Edges removed by the last insert (pairs of caller ids), tracking mode
+    /// unless switched off.
     [[nodiscard]] const std::vector<VertexIndex>& removed_edges() const { return removed_; }
+    /// Whether insert() lists the edges it removes (default: in tracking mode).
+    void record_removed(bool on) { record_removed_ = on && track_; }
 
     /// Moves the real triangles into out (compacted, hull and vertex_edge
     /// filled); the kernel is empty afterwards.
@@ -201,6 +218,7 @@ private:
 
     std::size_t point_count_;
     bool track_;
+    bool record_removed_;
     std::vector<Point2> pts_;   ///< local vertex -> coordinates
     std::vector<VertexIndex> gid_; ///< local vertex -> caller id (perturbation index)
     std::vector<VertexIndex> lid_; ///< caller id -> local vertex (tracking mode)
