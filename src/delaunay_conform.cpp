@@ -34,6 +34,13 @@
 // for the rounded points (the subdivided rings are what every later stage
 // uses). Shells are powers of two in absolute units, so the result is
 // invariant under scaling by powers of two.
+//
+// Cost (syn0, callgrind, session 7; 100 slices, 93 600 input vertices, no
+// Steiner point needed): subdivide_slice 871 -> 658 M inclusive, of which
+// the kernel's build 273 -> 212 M (delaunay_kernel.cpp) and
+// add_interior_points 498 -> 357 M (delaunay_interior.cpp); the Gabriel
+// count's diametral tests go through the slice's box filter instead of
+// 183 000 calls of dot2d (12 M).
 #include <algorithm>
 #include <cmath>
 
@@ -353,14 +360,21 @@ Result<ConformingSlice> subdivide_slice(const Slice& slice, int slice_index, con
     sub.ring_offsets[nc] = static_cast<std::uint32_t>(sub.ring_vertices.size());
 
     out.stats.subsegments = sub.points.size();
+    // The diametral tests through the box filter of the slice's points (the
+    // same signs as dot2d).
+    Box2 box;
+    for (const Point2 p : sub.points) box.add(p);
+    detail::BoxFilter filter;
+    filter.set(box);
     for (VertexIndex v = 0; v < sub.points.size(); ++v) {
         const VertexIndex w = sub.next[v];
         const HalfedgeIndex h = out.dt.find_edge(v, w);
         if (h == kNone) continue;
-        bool g = dot2d(sub.points[v], sub.points[w], sub.points[out.dt.triangles[prev_halfedge(h)]]) != Sign::Negative;
+        const Point2 pv = sub.points[v], pw = sub.points[w];
+        bool g = filter.dot2d(pv, pw, sub.points[out.dt.triangles[prev_halfedge(h)]], nullptr) != Sign::Negative;
         if (out.dt.halfedges[h] != kNone)
-            g = g && dot2d(sub.points[v], sub.points[w],
-                           sub.points[out.dt.triangles[prev_halfedge(out.dt.halfedges[h])]]) != Sign::Negative;
+            g = g && filter.dot2d(pv, pw, sub.points[out.dt.triangles[prev_halfedge(out.dt.halfedges[h])]], nullptr) !=
+                         Sign::Negative;
         out.stats.gabriel_subsegments += g;
     }
     sub.ring_point_count = static_cast<std::uint32_t>(sub.points.size());

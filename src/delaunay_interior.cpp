@@ -16,13 +16,27 @@
 // lies strictly outside the diametral circle of every subsegment of its
 // Delaunay cavity (so it cannot encroach on a contour), and the budget
 // kMaxInteriorFraction is not spent. The points are then inserted into the
-// slice's triangulation (the incremental kernel, walking from the triangle
-// that held each one; O(k) expected for k points instead of rebuilding all n)
-// and every subsegment is checked to still be an edge. If one was lost, or
-// two points coincide, the old way takes over: triangulate again, drop the
-// interior points near a lost subsegment, repeat (the rings and their
-// Steiner points never change). Both ways end with the same set of
-// triangles (the Delaunay triangulation under incircle_sos is unique).
+// slice's triangulation (the incremental kernel, in a shuffled order,
+// walking from the triangle that held each one; O(k) expected for k points
+// instead of rebuilding all n) and every subsegment is checked to still be
+// an edge. If one was lost, or two points coincide, the old way takes over:
+// triangulate again, drop the interior points near a lost subsegment,
+// repeat (the rings and their Steiner points never change). Both ways end
+// with the same set of triangles (the Delaunay triangulation under
+// incircle_sos is unique).
+//
+// Cost (syn0, callgrind; 100 slices, 97 295 candidates, 82 652 located,
+// 18 638 taken, 552 640 cavity triangles): add_interior_points 498 -> 357 M
+// inclusive in session 7. Three candidates in four land in a triangle
+// already taken (a fan's slivers share their circle): their walk now
+// starts at the point taken last whose cavity held the candidate's
+// triangle, one triangle away, and is kept only when strictly inside (else
+// the walk from the candidate's own triangle, as the first version). The
+// cavities read one subsegment flag per halfedge and decide the diametral
+// test through the box filter (BoxFilter::dot2d). The insertion: 163 -> 81 M
+// (the kernel's written-out Lawson loop, no removed-edge list, shuffled
+// order). Left: the cavities (~100 M), the insertion, finish (29 M).
+// test/oracle/delaunay_interior_reference.cpp keeps the first version.
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -199,7 +213,19 @@ bool insert_into(const SubdividedSlice& sub, const std::vector<Accepted>& accept
     DelaunayKernel kernel(sub.ring_point_count + accepted.size(), true);
     kernel.record_removed(false);  // only find_edge is needed
     kernel.adopt(sub.points, std::move(dt));
+    // In a shuffled order (a hash of the index, deterministic): the points
+    // of one region were taken largest circle first, and inserted that way
+    // each one re-flips the fans the previous ones left (syn0: 14.3 flips
+    // per point in order; add_interior_points 374 -> 357 M shuffled). The
+    // ids, hence the perturbation and the triangulation, do not depend on it.
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> order(accepted.size());
     for (std::size_t i = 0; i < accepted.size(); ++i) {
+        std::uint64_t h = (static_cast<std::uint64_t>(i) + 1) * 0x9e3779b97f4a7c15ull;
+        h = (h ^ (h >> 31)) * 0xbf58476d1ce4e5b9ull;
+        order[i] = {h ^ (h >> 29), static_cast<std::uint32_t>(i)};
+    }
+    std::sort(order.begin(), order.end());
+    for (const auto& [key, i] : order) {
         const auto id = static_cast<VertexIndex>(sub.ring_point_count + i);
         if (!kernel.insert(id, accepted[i].point, 3 * accepted[i].at).inserted) return false;
     }

@@ -8,11 +8,14 @@
 // bound for all the points of the kernel's box instead of a permanent per
 // call), which decides only where the full filter would decide the same.
 //
-// Cost (syn0, callgrind): legalize 435 -> 327 M inclusive for 2.24 M flip
-// tests and 0.79 M flips, once the box-filtered incircle and the flip are
-// written out in its loop (the call to must_flip and the copies of its
-// points were a third of a test) and a new triangle is three stores into
-// arrays kept at their capacity instead of six push_backs.
+// Cost (syn0, callgrind, session 7; the conforming slices, their interior
+// points and the subset triangulations, 221 000 insertions): legalize
+// 435 -> 277 M inclusive (2.24 M flip tests, 0.79 M flips before the
+// interior points were shuffled), once the box-filtered incircle and the
+// flip are written out in its loop (the call to must_flip and the copies of
+// its points were a third of a test); a new triangle is three stores into
+// arrays kept at their capacity instead of six push_backs (split_triangle
+// 66 -> 41 M); finish 97 -> 86 M.
 #include "delaunay_kernel.hpp"
 
 #include <algorithm>
@@ -356,8 +359,7 @@ void DelaunayKernel::legalize(VertexIndex p) {
         stack_.pop_back();
         const HalfedgeIndex f = twin[e];
         const HalfedgeIndex e1 = next_halfedge(e), f1 = next_halfedge(f), f2 = prev_halfedge(f);
-        const VertexIndex a = tri[e], b = tri[e1], q = tri[f2];
-        assert(tri[prev_halfedge(e)] == p);
+        const VertexIndex a = tri[e], b = tri[e1], q = tri[f2];  // and tri[prev_halfedge(e)] == p
         if (q == kGhost) continue;  // T1 = (a, b, p) is real: p is inside the hull
         bool flip;
         if (a == kGhost || b == kGhost) {
