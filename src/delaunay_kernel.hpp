@@ -63,6 +63,20 @@ struct BoxFilter {
         }
         return cmbg::orient2d(a, b, c, counters);
     }
+    /// dot2d(a, b, c) for a, b, c in the box: two products of coordinate
+    /// differences and their sum, orient2d's evaluation up to the sign of
+    /// one product, so orient2d's bound holds (as predicates.cpp's dot2d
+    /// uses orient2d's filter).
+    [[nodiscard]] Sign dot2d(Point2 a, Point2 b, Point2 c, PredicateCounters* counters) const {
+        const double l = (a.x - c.x) * (b.x - c.x);
+        const double r = (a.y - c.y) * (b.y - c.y);
+        const double det = l + r;
+        if (det > orient2d_err || -det > orient2d_err) {
+            if (counters) ++counters->orient2d_calls;
+            return det > 0 ? Sign::Positive : Sign::Negative;
+        }
+        return cmbg::dot2d(a, b, c, counters);
+    }
     /// incircle(a, b, c, d) for a, b, c, d in the box.
     [[nodiscard]] Sign incircle(Point2 a, Point2 b, Point2 c, Point2 d, PredicateCounters* counters) const {
         const double adx = a.x - d.x, ady = a.y - d.y;
@@ -145,8 +159,11 @@ public:
     /// insertion changed. Tracking mode.
     void link_edges(VertexIndex v, std::vector<VertexIndex>& out) const;
 
-    /// Edges removed by the last insert (pairs of caller ids), tracking mode.
+    /// Edges removed by the last insert (pairs of caller ids), tracking mode
+    /// unless switched off.
     [[nodiscard]] const std::vector<VertexIndex>& removed_edges() const { return removed_; }
+    /// Whether insert() lists the edges it removes (default: in tracking mode).
+    void record_removed(bool on) { record_removed_ = on && track_; }
 
     /// Moves the real triangles into out (compacted, hull and vertex_edge
     /// filled); the kernel is empty afterwards.
@@ -159,7 +176,23 @@ private:
     [[nodiscard]] bool is_ghost(TriangleIndex t) const {
         return tri_[3 * t] == kGhost || tri_[3 * t + 1] == kGhost || tri_[3 * t + 2] == kGhost;
     }
-    TriangleIndex new_triangle(VertexIndex a, VertexIndex b, VertexIndex c);
+    /// Appends triangle (a, b, c) with no twins yet. The arrays are kept at their capacity and used_
+    /// counts the halfedges in use, so that a new triangle is three stores
+    /// instead of six push_backs (split_triangle makes two per point).
+    TriangleIndex new_triangle(VertexIndex a, VertexIndex b, VertexIndex c) {
+        if (used_ + 3 > tri_.size()) grow();
+        const auto t = static_cast<TriangleIndex>(used_ / 3);
+        VertexIndex* v = tri_.data() + used_;
+        v[0] = a;
+        v[1] = b;
+        v[2] = c;
+        HalfedgeIndex* h = twin_.data() + used_;
+        h[0] = h[1] = h[2] = kNone;
+        used_ += 3;
+        return t;
+    }
+    /// Doubles the arrays (at least 24 halfedges).
+    void grow();
     void link(HalfedgeIndex a, HalfedgeIndex b) {
         twin_[a] = b;
         twin_[b] = a;
@@ -178,16 +211,20 @@ private:
     void split_triangle(TriangleIndex t, VertexIndex p);
     void split_edge(HalfedgeIndex e, VertexIndex p);
     void legalize(VertexIndex p);
-    [[nodiscard]] bool must_flip(HalfedgeIndex e, VertexIndex p);
-    void flip(HalfedgeIndex e);
+    /// Lawson's test of legalize() for T2 = (b, a, q) and apex p when a or b
+    /// is the ghost, and when the box filter leaves incircle undecided.
+    [[nodiscard]] bool must_flip_hull(VertexIndex a, VertexIndex b, VertexIndex q, VertexIndex p);
+    [[nodiscard]] bool must_flip_exact(VertexIndex a, VertexIndex b, VertexIndex q, VertexIndex p);
 
     std::size_t point_count_;
     bool track_;
+    bool record_removed_;
     std::vector<Point2> pts_;   ///< local vertex -> coordinates
     std::vector<VertexIndex> gid_; ///< local vertex -> caller id (perturbation index)
     std::vector<VertexIndex> lid_; ///< caller id -> local vertex (tracking mode)
-    std::vector<VertexIndex> tri_;
-    std::vector<HalfedgeIndex> twin_;
+    std::vector<VertexIndex> tri_;     ///< [0, used_): 3 per triangle; sized to capacity
+    std::vector<HalfedgeIndex> twin_;  ///< same size as tri_
+    std::size_t used_ = 0;             ///< halfedges in use
     std::vector<HalfedgeIndex> vertex_edge_;
     std::vector<HalfedgeIndex> stack_;
     std::vector<VertexIndex> removed_;
