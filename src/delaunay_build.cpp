@@ -43,8 +43,11 @@ constexpr std::uint32_t hilbert_level(std::uint32_t bx, std::uint32_t by, std::u
 constexpr int kTableLevels = 4;
 constexpr std::uint32_t kTableInputs = 1u << (2 * kTableLevels);  // (x, y) bits of 4 levels
 
-/// kTableLevels levels at once: entry [state * 256 + (x3 y3 x2 y2 x1 y1 x0 y0
-/// bits)] holds the four digits (low 8 bits) and the next state (bits 8-9).
+/// kTableLevels levels at once: entry [state * 256 + (x3 x2 x1 x0 y3 y2 y1
+/// y0 bits)] holds the four digits (low 8 bits) and the next state (bits
+/// 8-9). Indexed by the four bits of each coordinate side by side, so that
+/// no bit interleaving is needed (the digits are those of the interleaved
+/// curve all the same).
 struct HilbertTable {
     std::uint16_t step[4 * kTableInputs] = {};
     constexpr HilbertTable() {
@@ -52,7 +55,7 @@ struct HilbertTable {
             for (std::uint32_t in = 0; in < kTableInputs; ++in) {
                 std::uint32_t s2 = st, digits = 0;
                 for (int level = kTableLevels - 1; level >= 0; --level) {
-                    const std::uint32_t bx = (in >> (2 * level + 1)) & 1u, by = (in >> (2 * level)) & 1u;
+                    const std::uint32_t bx = (in >> (kTableLevels + level)) & 1u, by = (in >> level) & 1u;
                     digits = (digits << 2) | hilbert_level(bx, by, s2);
                 }
                 step[st * kTableInputs + in] = static_cast<std::uint16_t>((s2 << 8) | digits);
@@ -61,32 +64,27 @@ struct HilbertTable {
     }
 };
 constexpr HilbertTable kHilbertTable{};
-static_assert(kHilbertBits % kTableLevels == 0, "the table consumes four levels per step");
+static_assert(kHilbertBits == 6 * kTableLevels, "hilbert_key takes six table steps");
 
-/// The bits of v (below 2^24) spread to the even bit positions.
-constexpr std::uint64_t spread_bits(std::uint32_t v) {
-    std::uint64_t x = v;
-    x = (x | (x << 16)) & 0x0000ffff0000ffffull;
-    x = (x | (x << 8)) & 0x00ff00ff00ff00ffull;
-    x = (x | (x << 4)) & 0x0f0f0f0f0f0f0f0full;
-    x = (x | (x << 2)) & 0x3333333333333333ull;
-    x = (x | (x << 1)) & 0x5555555555555555ull;
-    return x;
-}
-
-/// Distance along the Hilbert curve of cell (x, y) of a 2^kHilbertBits grid:
-/// the bits interleaved (x above y at every level), then the state machine
-/// four levels per step, most significant first.
+/// Distance along the Hilbert curve of cell (x, y) of a 2^kHilbertBits grid
+/// (x above y at every level): the state machine four levels per table
+/// step, most significant first, written out (the loop and the bit
+/// interleaving were two thirds of insertion_order).
 std::uint64_t hilbert_key(std::uint32_t x, std::uint32_t y) {
-    const std::uint64_t interleaved = (spread_bits(x) << 1) | spread_bits(y);
     std::uint64_t d = 0;
     std::uint32_t state = 0;
-    for (int i = kHilbertBits - kTableLevels; i >= 0; i -= kTableLevels) {
-        const auto in = static_cast<std::uint32_t>(interleaved >> (2 * i)) & (kTableInputs - 1);
+    const auto step = [&](int shift) {
+        const std::uint32_t in = (((x >> shift) & 15u) << kTableLevels) | ((y >> shift) & 15u);
         const std::uint32_t e = kHilbertTable.step[state * kTableInputs + in];
         d = (d << (2 * kTableLevels)) | (e & 0xffu);
         state = e >> 8;
-    }
+    };
+    step(20);
+    step(16);
+    step(12);
+    step(8);
+    step(4);
+    step(0);
     return d;
 }
 
@@ -103,8 +101,9 @@ std::uint64_t brio_round(VertexIndex id) {
     std::uint64_t h = (static_cast<std::uint64_t>(id) + 1) * 0x9e3779b97f4a7c15ull;
     h = (h ^ (h >> 31)) * 0xbf58476d1ce4e5b9ull;
     h ^= h >> 29;
-    int trailing_ones = 0;
-    while (trailing_ones < kBrioRounds && ((h >> trailing_ones) & 1u)) ++trailing_ones;
+    // The trailing ones of h, at most kBrioRounds: the bit kBrioRounds of
+    // the mask stops the count there.
+    const int trailing_ones = __builtin_ctzll(~h | (std::uint64_t{1} << kBrioRounds));
     return static_cast<std::uint64_t>(kBrioRounds - trailing_ones);
 }
 
@@ -150,13 +149,13 @@ std::vector<VertexIndex> insertion_order(const std::vector<Point2>& points, std:
         ++start[(raw[i].key >> shift) + 1];
     }
     for (std::size_t b = 1; b < start.size(); ++b) start[b] += start[b - 1];
-    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) keyed[fill[raw[i].key >> shift]++] = raw[i];
+    // The scatter advances start[b] to the end of bucket b (the old start[b + 1]).
+    for (std::size_t i = 0; i < n; ++i) keyed[start[raw[i].key >> shift]++] = raw[i];
     const auto less = [](const Keyed& l, const Keyed& r) {
         return l.key < r.key || (l.key == r.key && l.id < r.id);
     };
-    for (std::size_t b = 0; b + 1 < start.size(); ++b)
-        if (start[b + 1] - start[b] > 1) std::sort(keyed.begin() + start[b], keyed.begin() + start[b + 1], less);
+    for (std::size_t b = 0, begin = 0; b + 1 < start.size(); begin = start[b++])
+        if (start[b] - begin > 1) std::sort(keyed.begin() + begin, keyed.begin() + start[b], less);
     for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = keyed[i].id;
     return ids;
 }

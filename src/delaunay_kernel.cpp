@@ -55,7 +55,7 @@ void BoxFilter::set(const Box2& box) {
 }
 
 DelaunayKernel::DelaunayKernel(std::size_t point_count, bool tracking)
-    : point_count_(point_count), track_(tracking), record_removed_(tracking) {}
+    : point_count_(point_count), track_(tracking), record_removed_(tracking), stack_(32) {}
 
 VertexIndex DelaunayKernel::add_local(VertexIndex v, Point2 p) {
     const auto l = static_cast<VertexIndex>(pts_.size());
@@ -175,108 +175,173 @@ InsertResult DelaunayKernel::insert(VertexIndex gv, Point2 p, HalfedgeIndex hint
     removed_.clear();
     PredicateCounters* pc = &counters.predicates;
     cover(p);
+    const VertexIndex* tri = tri_.data();
+    const HalfedgeIndex* twin = twin_.data();
+    const Point2* pts = pts_.data();
+    const double err = filter_.orient2d_err;
 
     // Visibility walk. Start in a real triangle.
     TriangleIndex t = hint == kNone ? last_ : triangle_of(hint);
     if (is_ghost(t)) {
         for (int k = 0; k < 3; ++k) {
             const HalfedgeIndex e = 3 * t + k;
-            if (tri_[e] != kGhost && tri_[next_halfedge(e)] != kGhost) {
-                t = triangle_of(twin_[e]);
+            if (tri[e] != kGhost && tri[next_halfedge(e)] != kGhost) {
+                t = triangle_of(twin[e]);
                 break;
             }
         }
     }
-    HalfedgeIndex entry = kNone;
+    // orient2d(pts[a], pts[b], p) from the corners' differences to p: the
+    // box filter's determinant exactly as BoxFilter::orient2d evaluates it
+    // ((a - p).x (b - p).y - (a - p).y (b - p).x), so the same signs; each
+    // corner's difference is computed once per walk step and the two of the
+    // edge crossed are carried into the next triangle.
+    struct Diff {
+        double x, y;
+    };
+    const auto diff = [&](VertexIndex v) { return Diff{pts[v].x - p.x, pts[v].y - p.y}; };
+    const auto orient = [&](VertexIndex a, Diff da, VertexIndex b, Diff db) {
+        const double det = da.x * db.y - da.y * db.x;
+        if (det > err || -det > err) {
+            ++pc->orient2d_calls;
+            return det > 0 ? Sign::Positive : Sign::Negative;
+        }
+        return cmbg::orient2d(pts[a], pts[b], p, pc);
+    };
+    std::uint64_t steps = 1;
+    Sign s[3] = {Sign::Positive, Sign::Positive, Sign::Positive};
+    HalfedgeIndex base = 3 * t;
     Where where = Where::Inside;
     HalfedgeIndex at = kNone;
-    for (;;) {
-        ++counters.walk_steps;
-        Sign s[3] = {Sign::Positive, Sign::Positive, Sign::Positive};
-        // Edges from the one after the entry edge on, counter-clockwise.
-        int corner = entry == kNone ? 0 : kNextCorner[entry - 3 * t];
-        bool moved = false;
-        for (int j = 0; j < 3; ++j, corner = kNextCorner[corner]) {
-            const HalfedgeIndex e = 3 * t + corner;
-            if (e == entry) continue;  // p is strictly on the inner side of it
-            s[corner] = filter_.orient2d(pts_[tri_[e]], pts_[tri_[next_halfedge(e)]], p, pc);
-            if (s[corner] == Sign::Negative) {
-                entry = twin_[e];
-                t = triangle_of(entry);
-                moved = true;
+    {
+        // The first triangle: its three edges from corner 0 on.
+        const VertexIndex v[3] = {tri[base], tri[base + 1], tri[base + 2]};
+        const Diff d[3] = {diff(v[0]), diff(v[1]), diff(v[2])};
+        int k = 0;
+        for (; k < 3; ++k) {
+            const int k1 = kNextCorner[k];
+            s[k] = orient(v[k], d[k], v[k1], d[k1]);
+            if (s[k] == Sign::Negative) break;
+        }
+        if (k < 3) {
+            // Across v[k] -> v[k1]: its twin entry runs a -> b = v[k1] -> v[k].
+            HalfedgeIndex entry = twin[base + k];
+            VertexIndex a = v[kNextCorner[k]], b = v[k];
+            Diff da = d[kNextCorner[k]], db = d[k];
+            for (;;) {
+                const HalfedgeIndex ce = entry % 3;
+                base = entry - ce;
+                const int c1 = kNextCorner[ce], c2 = kNextCorner[c1];
+                const VertexIndex x = tri[base + c2];  // the apex; a and b are real
+                if (x == kGhost) {
+                    where = Where::Outside;
+                    at = entry;
+                    break;
+                }
+                ++steps;
+                const Diff dx = diff(x);
+                // The entry edge is strictly behind p; then b -> x, x -> a.
+                s[ce] = Sign::Positive;
+                s[c1] = orient(b, db, x, dx);
+                if (s[c1] == Sign::Negative) {
+                    entry = twin[base + c1];  // x -> b
+                    a = x;
+                    da = dx;
+                    continue;
+                }
+                s[c2] = orient(x, dx, a, da);
+                if (s[c2] == Sign::Negative) {
+                    entry = twin[base + c2];  // a -> x
+                    b = x;
+                    db = dx;
+                    continue;
+                }
                 break;
             }
         }
-        if (moved) {
-            if (is_ghost(t)) {
-                where = Where::Outside;
-                at = entry;
-                break;
-            }
-            continue;
-        }
+    }
+    counters.walk_steps += steps;
+    if (where != Where::Outside) {
         int zeros = 0, zk = -1;
         for (int k = 0; k < 3; ++k)
             if (s[k] == Sign::Zero) ++zeros, zk = (zk < 0 ? k : zk);
         if (zeros == 0) {
-            where = Where::Inside;
-            at = 3 * t;
+            at = base;
         } else if (zeros == 1) {
             where = Where::OnEdge;
-            at = 3 * t + zk;
+            at = base + zk;
         } else {
             assert(zeros == 2);
             // The vertex shared by the two zero edges: the end of the first.
             const int k2 = (s[(zk + 1) % 3] == Sign::Zero) ? zk : (zk + 2) % 3;
             where = Where::OnVertex;
-            at = next_halfedge(3 * t + k2);
+            at = next_halfedge(base + k2);
         }
-        break;
     }
 
     if (where == Where::OnVertex) {
-        duplicates.push_back({gv, gid_[tri_[at]]});
-        return {false, gid_[tri_[at]]};
+        duplicates.push_back({gv, gid_[tri[at]]});
+        return {false, gid_[tri[at]]};
     }
     const VertexIndex v = add_local(gv, p);
-    if (where == Where::OnEdge) {
-        ++counters.edge_splits;
-        split_edge(at, v);
-    } else {
-        split_triangle(triangle_of(at), v);
-    }
-    legalize(v);
+    if (where == Where::OnEdge) ++counters.edge_splits;
+    if (track_)
+        place<true>(where == Where::OnEdge, at, v);
+    else
+        place<false>(where == Where::OnEdge, at, v);
     return {true, kNone};
 }
 
-void DelaunayKernel::split_triangle(TriangleIndex t, VertexIndex p) {
+template <bool kTrack>
+void DelaunayKernel::place(bool on_edge, HalfedgeIndex at, VertexIndex v) {
+    if (on_edge)
+        legalize<kTrack>(v, split_edge<kTrack>(at, v));
+    else
+        legalize<kTrack>(v, split_triangle<kTrack>(triangle_of(at), v));
+}
+
+template <bool kTrack>
+std::size_t DelaunayKernel::split_triangle(TriangleIndex t, VertexIndex p) {
     //        c                    1->3 split: t keeps a -> b and becomes
     //       /|\                   (a, b, p); t1 = (b, c, p), t2 = (c, a, p).
     //      / p \                  The edges opposite p are queued for
     //     /_/ \_\                 legalisation.
     //    a ----- b
+    const TriangleIndex t1 = add_triangles(2), t2 = t1 + 1;  // every slot written below
+    VertexIndex* tri = tri_.data();
+    HalfedgeIndex* twin = twin_.data();
     const HalfedgeIndex e0 = 3 * t, e1 = e0 + 1, e2 = e0 + 2;
-    const VertexIndex a = tri_[e0], b = tri_[e1], c = tri_[e2];
-    const HalfedgeIndex h1 = twin_[e1], h2 = twin_[e2];
-    const TriangleIndex t1 = new_triangle(b, c, p);
-    const TriangleIndex t2 = new_triangle(c, a, p);
-    tri_[e2] = p;
-    link(e1, 3 * t1 + 2);
-    link(e2, 3 * t2 + 1);
-    link(3 * t1, h1);
-    link(3 * t1 + 1, 3 * t2 + 2);
-    link(3 * t2, h2);
-    set_vertex_edge(p, e2);
-    set_vertex_edge(a, e0);
-    set_vertex_edge(b, 3 * t1);
-    set_vertex_edge(c, 3 * t2);
-    stack_.push_back(e0);
-    stack_.push_back(3 * t1);
-    stack_.push_back(3 * t2);
+    const VertexIndex a = tri[e0], b = tri[e1], c = tri[e2];
+    const HalfedgeIndex h1 = twin[e1], h2 = twin[e2];
+    const HalfedgeIndex n1 = 3 * t1, n2 = 3 * t2;
+    tri[n1] = b;
+    tri[n1 + 1] = c;
+    tri[n1 + 2] = p;
+    tri[n2] = c;
+    tri[n2 + 1] = a;
+    tri[n2 + 2] = p;
+    tri[e2] = p;
+    twin[e1] = n1 + 2, twin[n1 + 2] = e1;
+    twin[e2] = n2 + 1, twin[n2 + 1] = e2;
+    twin[n1] = h1, twin[h1] = n1;
+    twin[n1 + 1] = n2 + 2, twin[n2 + 2] = n1 + 1;
+    twin[n2] = h2, twin[h2] = n2;
+    if (kTrack) {
+        set_vertex_edge(p, e2);
+        set_vertex_edge(a, e0);
+        set_vertex_edge(b, n1);
+        set_vertex_edge(c, n2);
+    }
+    HalfedgeIndex* queue = stack_.data();
+    queue[0] = e0;
+    queue[1] = n1;
+    queue[2] = n2;
     last_ = t;
+    return 3;
 }
 
-void DelaunayKernel::split_edge(HalfedgeIndex e, VertexIndex p) {
+template <bool kTrack>
+std::size_t DelaunayKernel::split_edge(HalfedgeIndex e, VertexIndex p) {
     //          c                 p on edge a -> b of T1 = (a, b, c), whose
     //         / \                twin b -> a is in T2 = (b, a, d) (d may be
     //        /   \               the ghost vertex). 2->4 split:
@@ -299,20 +364,24 @@ void DelaunayKernel::split_edge(HalfedgeIndex e, VertexIndex p) {
     link(f1, 3 * n2 + 2);
     link(3 * n1 + 1, he1);
     link(3 * n2 + 1, hf1);
-    if (record_removed_) {
-        removed_.push_back(gid_[a]);
-        removed_.push_back(gid_[b]);
+    if (kTrack) {
+        if (record_removed_) {
+            removed_.push_back(gid_[a]);
+            removed_.push_back(gid_[b]);
+        }
+        set_vertex_edge(a, e);
+        set_vertex_edge(b, f);
+        set_vertex_edge(c, e2);
+        set_vertex_edge(d, f2);
+        set_vertex_edge(p, e1);
     }
-    set_vertex_edge(a, e);
-    set_vertex_edge(b, f);
-    set_vertex_edge(c, e2);
-    set_vertex_edge(d, f2);
-    set_vertex_edge(p, e1);
-    stack_.push_back(e2);
-    stack_.push_back(3 * n1 + 1);
-    stack_.push_back(f2);
-    stack_.push_back(3 * n2 + 1);
+    HalfedgeIndex* queue = stack_.data();
+    queue[0] = e2;
+    queue[1] = 3 * n1 + 1;
+    queue[2] = f2;
+    queue[3] = 3 * n2 + 1;
     last_ = triangle_of(e);
+    return 4;
 }
 
 bool DelaunayKernel::must_flip_hull(VertexIndex a, VertexIndex b, VertexIndex q, VertexIndex p) {
@@ -334,13 +403,15 @@ bool DelaunayKernel::must_flip_exact(VertexIndex a, VertexIndex b, VertexIndex q
     return incircle_tiebreak(pb, pa, pq, pp, gid_[b], gid_[a], gid_[q], gid_[p], pc) == Sign::Positive;
 }
 
-void DelaunayKernel::legalize(VertexIndex p) {
+template <bool kTrack>
+void DelaunayKernel::legalize(VertexIndex p, std::size_t queued) {
     // Every queued halfedge e = a -> b has apex p; its twin f lies in
     // T2 = (b, a, q). Flip iff p is inside T2's circle (for a ghost T2:
     // strictly beyond its hull edge). The common case, a real T2 whose sign
     // the box filter settles, is written out here (the incircle of
     // BoxFilter::incircle(pb, pa, pq, pp)); the hull and the undecided calls
-    // go out of line. Nothing here reallocates the arrays read in place.
+    // go out of line. Nothing here reallocates the arrays read in place;
+    // the queue (stack_, kept at its capacity) is LIFO as before.
     //
     //        p                       p
     //      /   \                   / | \ .
@@ -353,10 +424,13 @@ void DelaunayKernel::legalize(VertexIndex p) {
     const Point2* pts = pts_.data();
     VertexIndex* tri = tri_.data();
     HalfedgeIndex* twin = twin_.data();
+    HalfedgeIndex* vertex_edge = vertex_edge_.data();
+    HalfedgeIndex* queue = stack_.data();
+    std::size_t top = queued, room = stack_.size();
     const double err = filter_.incircle_err;
-    while (!stack_.empty()) {
-        const HalfedgeIndex e = stack_.back();
-        stack_.pop_back();
+    std::uint64_t flips = 0, decided = 0;
+    while (top > 0) {
+        const HalfedgeIndex e = queue[--top];
         const HalfedgeIndex f = twin[e];
         const HalfedgeIndex e1 = next_halfedge(e), f1 = next_halfedge(f), f2 = prev_halfedge(f);
         const VertexIndex a = tri[e], b = tri[e1], q = tri[f2];  // and tri[prev_halfedge(e)] == p
@@ -374,31 +448,40 @@ void DelaunayKernel::legalize(VertexIndex p) {
             const double det = alift * (bdx * cdy - cdx * bdy) + blift * (cdx * ady - adx * cdy) +
                                clift * (adx * bdy - bdx * ady);
             if (std::fabs(det) > err) {
-                ++counters.predicates.incircle_calls;
+                ++decided;
                 flip = det > 0;
             } else {
                 flip = must_flip_exact(a, b, q, p);
             }
         }
         if (!flip) continue;
-        if (record_removed_) {
+        if (kTrack && record_removed_) {
             removed_.push_back(a == kGhost ? kGhost : gid_[a]);
             removed_.push_back(b == kGhost ? kGhost : gid_[b]);
         }
         const HalfedgeIndex he1 = twin[e1], hf1 = twin[f1];
         tri[e1] = q;
         tri[f1] = p;
-        link(e, hf1);
-        link(f, he1);
-        link(e1, f1);
-        set_vertex_edge(a, e);
-        set_vertex_edge(b, f);
-        set_vertex_edge(p, f1);
-        set_vertex_edge(q, e1);
-        ++counters.flips;
-        stack_.push_back(e);
-        stack_.push_back(f2);
+        twin[e] = hf1, twin[hf1] = e;
+        twin[f] = he1, twin[he1] = f;
+        twin[e1] = f1, twin[f1] = e1;
+        if (kTrack) {
+            if (a != kGhost) vertex_edge[a] = e;
+            if (b != kGhost) vertex_edge[b] = f;
+            vertex_edge[p] = f1;
+            vertex_edge[q] = e1;
+        }
+        ++flips;
+        if (top + 2 > room) {
+            stack_.resize(2 * room);
+            queue = stack_.data();
+            room = stack_.size();
+        }
+        queue[top++] = e;
+        queue[top++] = f2;
     }
+    counters.flips += flips;
+    counters.predicates.incircle_calls += decided;
 }
 
 HalfedgeIndex DelaunayKernel::find_edge(VertexIndex a, VertexIndex b) const {
@@ -529,6 +612,7 @@ void DelaunayKernel::finish(Triangulation& out) {
     HalfedgeIndex* vertex_edge = out.vertex_edge.data();
     const VertexIndex* gid = gid_.data();
     VertexIndex hull_start = kNone;
+    std::size_t hull_edges = 0;
     for (TriangleIndex t = 0; t < nt; ++t) {
         const HalfedgeIndex f0 = first[t];
         if (f0 == kNone) continue;
@@ -544,6 +628,7 @@ void DelaunayKernel::finish(Triangulation& out) {
             if (tw == kNone) {
                 vertex_edge[v] = ne;
                 hull_start = std::min(hull_start, v);
+                ++hull_edges;
             } else if (vertex_edge[v] == kNone) {
                 vertex_edge[v] = ne;
             }
@@ -554,6 +639,7 @@ void DelaunayKernel::finish(Triangulation& out) {
     out.triangles = std::move(tri_);
     out.halfedges = std::move(twin_);
     out.hull.clear();
+    out.hull.reserve(hull_edges);
     if (hull_start != kNone) {
         VertexIndex v = hull_start;
         do {

@@ -191,6 +191,13 @@ private:
         used_ += 3;
         return t;
     }
+    /// Appends k triangles whose slots the caller fills (vertices and twins).
+    TriangleIndex add_triangles(std::size_t k) {
+        while (used_ + 3 * k > tri_.size()) grow();
+        const auto t = static_cast<TriangleIndex>(used_ / 3);
+        used_ += 3 * k;
+        return t;
+    }
     /// Doubles the arrays (at least 24 halfedges).
     void grow();
     void link(HalfedgeIndex a, HalfedgeIndex b) {
@@ -208,9 +215,19 @@ private:
     }
     /// Appends a local vertex for caller id v.
     VertexIndex add_local(VertexIndex v, Point2 p);
-    void split_triangle(TriangleIndex t, VertexIndex p);
-    void split_edge(HalfedgeIndex e, VertexIndex p);
-    void legalize(VertexIndex p);
+    /// The split and the flips of an insertion at `at` (a triangle's first
+    /// halfedge, or the halfedge p lies on), with or without the tracking
+    /// (kTrack == track_: no per-flip test of the mode).
+    template <bool kTrack>
+    void place(bool on_edge, HalfedgeIndex at, VertexIndex p);
+    /// Each returns how many edges it queued in stack_[0, n).
+    template <bool kTrack>
+    std::size_t split_triangle(TriangleIndex t, VertexIndex p);
+    template <bool kTrack>
+    std::size_t split_edge(HalfedgeIndex e, VertexIndex p);
+    /// Lawson flips from the `queued` edges in stack_ (apex p each).
+    template <bool kTrack>
+    void legalize(VertexIndex p, std::size_t queued);
     /// Lawson's test of legalize() for T2 = (b, a, q) and apex p when a or b
     /// is the ghost, and when the box filter leaves incircle undecided.
     [[nodiscard]] bool must_flip_hull(VertexIndex a, VertexIndex b, VertexIndex q, VertexIndex p);
@@ -226,7 +243,7 @@ private:
     std::vector<HalfedgeIndex> twin_;  ///< same size as tri_
     std::size_t used_ = 0;             ///< halfedges in use
     std::vector<HalfedgeIndex> vertex_edge_;
-    std::vector<HalfedgeIndex> stack_;
+    std::vector<HalfedgeIndex> stack_;  ///< legalize's queue, used as [0, top); sized to capacity
     std::vector<VertexIndex> removed_;
     TriangleIndex last_ = kNone;
     Box2 box_;         ///< holds every point the predicates see (pts_ and the point being inserted)

@@ -9,6 +9,12 @@ namespace cmbg {
 
 Triangulation triangulate_subset(const SubdividedSlice& sub, const std::vector<std::uint32_t>& contours) {
     std::vector<VertexIndex> ids;
+    std::size_t count = 0;
+    for (const std::uint32_t c : contours) {
+        count += sub.ring_offsets[c + 1] - sub.ring_offsets[c];
+        if (!sub.interior_offsets.empty()) count += sub.interior_offsets[c + 1] - sub.interior_offsets[c];
+    }
+    ids.reserve(count);
     for (const std::uint32_t c : contours)
         for (std::uint32_t i = sub.ring_offsets[c]; i < sub.ring_offsets[c + 1]; ++i) ids.push_back(sub.ring_vertices[i]);
     if (!sub.interior_offsets.empty())
