@@ -66,6 +66,15 @@ struct HilbertTable {
 constexpr HilbertTable kHilbertTable{};
 static_assert(kHilbertBits == 6 * kTableLevels, "hilbert_key takes six table steps");
 
+/// One table step of the curve at bit `shift` of the cell coordinates:
+/// appends four digits to d, updates state.
+inline void hilbert_step(std::uint32_t x, std::uint32_t y, int shift, std::uint64_t& d, std::uint32_t& state) {
+    const std::uint32_t in = (((x >> shift) & 15u) << kTableLevels) | ((y >> shift) & 15u);
+    const std::uint32_t e = kHilbertTable.step[state * kTableInputs + in];
+    d = (d << (2 * kTableLevels)) | (e & 0xffu);
+    state = e >> 8;
+}
+
 /// Distance along the Hilbert curve of cell (x, y) of a 2^kHilbertBits grid
 /// (x above y at every level): the state machine four levels per table
 /// step, most significant first, written out (the loop and the bit
@@ -73,20 +82,29 @@ static_assert(kHilbertBits == 6 * kTableLevels, "hilbert_key takes six table ste
 std::uint64_t hilbert_key(std::uint32_t x, std::uint32_t y) {
     std::uint64_t d = 0;
     std::uint32_t state = 0;
-    const auto step = [&](int shift) {
-        const std::uint32_t in = (((x >> shift) & 15u) << kTableLevels) | ((y >> shift) & 15u);
-        const std::uint32_t e = kHilbertTable.step[state * kTableInputs + in];
-        d = (d << (2 * kTableLevels)) | (e & 0xffu);
-        state = e >> 8;
-    };
-    step(20);
-    step(16);
-    step(12);
-    step(8);
-    step(4);
-    step(0);
+    hilbert_step(x, y, 20, d, state);
+    hilbert_step(x, y, 16, d, state);
+    hilbert_step(x, y, 12, d, state);
+    hilbert_step(x, y, 8, d, state);
+    hilbert_step(x, y, 4, d, state);
+    hilbert_step(x, y, 0, d, state);
     return d;
 }
+
+/// The top 16 bits of hilbert_key(x, y) (its first two table steps).
+std::uint64_t hilbert_prefix(std::uint32_t x, std::uint32_t y) {
+    std::uint64_t d = 0;
+    std::uint32_t state = 0;
+    hilbert_step(x, y, 20, d, state);
+    hilbert_step(x, y, 16, d, state);
+    return d;
+}
+
+/// Bits of hilbert_key below its prefix.
+constexpr int kPrefixShift = 2 * kHilbertBits - 16;
+/// Up to this many points the keys start as prefixes (a 256 x 256 grid):
+/// few points share a prefix cell, and only those get the rest of the key.
+constexpr std::size_t kPrefixMaxPoints = 4096;
 
 /// Biased randomized insertion order (Amenta, Choi, Rote 2003): rounds of
 /// geometrically growing size, each in Hilbert order. A point's round comes
@@ -141,11 +159,23 @@ std::vector<VertexIndex> insertion_order(const std::vector<Point2>& points, std:
     raw.resize(n);
     keyed.resize(n);
     std::vector<std::uint32_t> start((std::size_t{1} << bucket_bits) + 1, 0);
+    // Small sets (every mapping group's slice side): keys with the prefix
+    // only, the rest computed below for the points whose (round, prefix)
+    // another point shares. The order is the same: (round, prefix, rest, id)
+    // lexicographically is (key, id). The buckets only see the prefix
+    // (shift >= kPrefixShift).
+    const bool prefix_first = n <= kPrefixMaxPoints;
+    static_assert(2 * kHilbertBits + kBrioRoundBits - kBucketBits >= kPrefixShift, "buckets within the prefix");
+    const auto cell_of = [&](VertexIndex v, std::uint32_t& x, std::uint32_t& y) {
+        const Point2 p = points[v];
+        x = cell(p.x, box.lo.x, scale);
+        y = cell(p.y, box.lo.y, scale);
+    };
     for (std::size_t i = 0; i < n; ++i) {
-        const Point2 p = points[ids[i]];
-        raw[i] = {(brio_round(ids[i]) << (2 * kHilbertBits)) |
-                      hilbert_key(cell(p.x, box.lo.x, scale), cell(p.y, box.lo.y, scale)),
-                  ids[i]};
+        std::uint32_t x, y;
+        cell_of(ids[i], x, y);
+        const std::uint64_t h = prefix_first ? hilbert_prefix(x, y) << kPrefixShift : hilbert_key(x, y);
+        raw[i] = {(brio_round(ids[i]) << (2 * kHilbertBits)) | h, ids[i]};
         ++start[(raw[i].key >> shift) + 1];
     }
     for (std::size_t b = 1; b < start.size(); ++b) start[b] += start[b - 1];
@@ -156,6 +186,23 @@ std::vector<VertexIndex> insertion_order(const std::vector<Point2>& points, std:
     };
     for (std::size_t b = 0, begin = 0; b + 1 < start.size(); begin = start[b++])
         if (start[b] - begin > 1) std::sort(keyed.begin() + begin, keyed.begin() + start[b], less);
+    if (prefix_first) {
+        // Runs of one (round, prefix): the rest of their keys, then (key, id).
+        constexpr std::uint64_t kRest = (std::uint64_t{1} << kPrefixShift) - 1;
+        for (std::size_t i = 0; i < n;) {
+            std::size_t j = i + 1;
+            while (j < n && keyed[j].key == keyed[i].key) ++j;
+            if (j - i > 1) {
+                for (std::size_t k = i; k < j; ++k) {
+                    std::uint32_t x, y;
+                    cell_of(keyed[k].id, x, y);
+                    keyed[k].key |= hilbert_key(x, y) & kRest;
+                }
+                std::sort(keyed.begin() + i, keyed.begin() + j, less);
+            }
+            i = j;
+        }
+    }
     for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = keyed[i].id;
     return ids;
 }

@@ -57,19 +57,6 @@ void BoxFilter::set(const Box2& box) {
 DelaunayKernel::DelaunayKernel(std::size_t point_count, bool tracking)
     : point_count_(point_count), track_(tracking), record_removed_(tracking), stack_(32) {}
 
-VertexIndex DelaunayKernel::add_local(VertexIndex v, Point2 p) {
-    const auto l = static_cast<VertexIndex>(pts_.size());
-    pts_.push_back(p);
-    gid_.push_back(v);
-    if (v >= point_count_) point_count_ = static_cast<std::size_t>(v) + 1;
-    if (track_) {
-        if (lid_.size() <= v) lid_.resize(v + 1, kNone);
-        lid_[v] = l;
-        vertex_edge_.push_back(kNone);
-    }
-    return l;
-}
-
 void DelaunayKernel::grow() {
     const std::size_t size = std::max<std::size_t>(24, 2 * tri_.size());
     tri_.resize(size);
@@ -202,7 +189,7 @@ InsertResult DelaunayKernel::insert(VertexIndex gv, Point2 p, HalfedgeIndex hint
     const auto diff = [&](VertexIndex v) { return Diff{pts[v].x - p.x, pts[v].y - p.y}; };
     const auto orient = [&](VertexIndex a, Diff da, VertexIndex b, Diff db) {
         const double det = da.x * db.y - da.y * db.x;
-        if (det > err || -det > err) {
+        if (std::fabs(det) > err) {  // det > err || -det > err
             ++pc->orient2d_calls;
             return det > 0 ? Sign::Positive : Sign::Negative;
         }
@@ -332,10 +319,10 @@ std::size_t DelaunayKernel::split_triangle(TriangleIndex t, VertexIndex p) {
         set_vertex_edge(b, n1);
         set_vertex_edge(c, n2);
     }
-    HalfedgeIndex* queue = stack_.data();
-    queue[0] = e0;
-    queue[1] = n1;
-    queue[2] = n2;
+    HalfedgeIndex* queue = stack_.data();  // (halfedge, its next) pairs
+    queue[0] = e0, queue[1] = e1;
+    queue[2] = n1, queue[3] = n1 + 1;
+    queue[4] = n2, queue[5] = n2 + 1;
     last_ = t;
     return 3;
 }
@@ -375,11 +362,11 @@ std::size_t DelaunayKernel::split_edge(HalfedgeIndex e, VertexIndex p) {
         set_vertex_edge(d, f2);
         set_vertex_edge(p, e1);
     }
-    HalfedgeIndex* queue = stack_.data();
-    queue[0] = e2;
-    queue[1] = 3 * n1 + 1;
-    queue[2] = f2;
-    queue[3] = 3 * n2 + 1;
+    HalfedgeIndex* queue = stack_.data();  // (halfedge, its next) pairs
+    queue[0] = e2, queue[1] = e;
+    queue[2] = 3 * n1 + 1, queue[3] = 3 * n1 + 2;
+    queue[4] = f2, queue[5] = f;
+    queue[6] = 3 * n2 + 1, queue[7] = 3 * n2 + 2;
     last_ = triangle_of(e);
     return 4;
 }
@@ -388,9 +375,10 @@ bool DelaunayKernel::must_flip_hull(VertexIndex a, VertexIndex b, VertexIndex q,
     // Points exactly on the hull line but outside the hull edge keep that
     // edge (collinear hull vertices); a point on the edge itself was split
     // into it by the walk, so "strictly beyond" is the whole test.
+    // legalize tries the box filter first; this is the full predicate.
     PredicateCounters* pc = &counters.predicates;
-    if (a == kGhost) return filter_.orient2d(pts_[q], pts_[b], pts_[p], pc) == Sign::Positive;
-    return filter_.orient2d(pts_[a], pts_[q], pts_[p], pc) == Sign::Positive;
+    if (a == kGhost) return cmbg::orient2d(pts_[q], pts_[b], pts_[p], pc) == Sign::Positive;
+    return cmbg::orient2d(pts_[a], pts_[q], pts_[p], pc) == Sign::Positive;
 }
 
 bool DelaunayKernel::must_flip_exact(VertexIndex a, VertexIndex b, VertexIndex q, VertexIndex p) {
@@ -411,7 +399,8 @@ void DelaunayKernel::legalize(VertexIndex p, std::size_t queued) {
     // the box filter settles, is written out here (the incircle of
     // BoxFilter::incircle(pb, pa, pq, pp)); the hull and the undecided calls
     // go out of line. Nothing here reallocates the arrays read in place;
-    // the queue (stack_, kept at its capacity) is LIFO as before.
+    // the queue (stack_, kept at its capacity) is LIFO as before and holds
+    // each halfedge with its next one (known where it is queued).
     //
     //        p                       p
     //      /   \                   / | \ .
@@ -426,18 +415,29 @@ void DelaunayKernel::legalize(VertexIndex p, std::size_t queued) {
     HalfedgeIndex* twin = twin_.data();
     HalfedgeIndex* vertex_edge = vertex_edge_.data();
     HalfedgeIndex* queue = stack_.data();
-    std::size_t top = queued, room = stack_.size();
-    const double err = filter_.incircle_err;
-    std::uint64_t flips = 0, decided = 0;
+    std::size_t top = queued, room = stack_.size() / 2;
+    const double err = filter_.incircle_err, orient_err = filter_.orient2d_err;
+    std::uint64_t flips = 0, decided = 0, orient_decided = 0;
     while (top > 0) {
-        const HalfedgeIndex e = queue[--top];
+        --top;
+        const HalfedgeIndex e = queue[2 * top], e1 = queue[2 * top + 1];  // e1 == next_halfedge(e)
         const HalfedgeIndex f = twin[e];
-        const HalfedgeIndex e1 = next_halfedge(e), f1 = next_halfedge(f), f2 = prev_halfedge(f);
+        const HalfedgeIndex f2 = prev_halfedge(f);
         const VertexIndex a = tri[e], b = tri[e1], q = tri[f2];  // and tri[prev_halfedge(e)] == p
         if (q == kGhost) continue;  // T1 = (a, b, p) is real: p is inside the hull
         bool flip;
         if (a == kGhost || b == kGhost) {
-            flip = must_flip_hull(a, b, q, p);
+            // T2 is a ghost: flip iff p is strictly beyond its hull edge
+            // (see must_flip_hull), orient2d(u, w, p) > 0 through the box
+            // filter (BoxFilter::orient2d's evaluation).
+            const Point2 u = a == kGhost ? pts[q] : pts[a], w = a == kGhost ? pts[b] : pts[q];
+            const double det = (u.x - pp.x) * (w.y - pp.y) - (u.y - pp.y) * (w.x - pp.x);
+            if (std::fabs(det) > orient_err) {
+                ++orient_decided;
+                flip = det > 0;
+            } else {
+                flip = must_flip_hull(a, b, q, p);
+            }
         } else {
             const double adx = pts[b].x - pp.x, ady = pts[b].y - pp.y;
             const double bdx = pts[a].x - pp.x, bdy = pts[a].y - pp.y;
@@ -459,6 +459,7 @@ void DelaunayKernel::legalize(VertexIndex p, std::size_t queued) {
             removed_.push_back(a == kGhost ? kGhost : gid_[a]);
             removed_.push_back(b == kGhost ? kGhost : gid_[b]);
         }
+        const HalfedgeIndex f1 = next_halfedge(f);
         const HalfedgeIndex he1 = twin[e1], hf1 = twin[f1];
         tri[e1] = q;
         tri[f1] = p;
@@ -473,15 +474,17 @@ void DelaunayKernel::legalize(VertexIndex p, std::size_t queued) {
         }
         ++flips;
         if (top + 2 > room) {
-            stack_.resize(2 * room);
+            stack_.resize(4 * room);
             queue = stack_.data();
-            room = stack_.size();
+            room = stack_.size() / 2;
         }
-        queue[top++] = e;
-        queue[top++] = f2;
+        queue[2 * top] = e, queue[2 * top + 1] = e1;  // T1' = (a, q, p): e = a -> q, e1 = q -> p
+        queue[2 * top + 2] = f2, queue[2 * top + 3] = f;  // T2' = (b, p, q): f2 = q -> b, f = b -> p
+        top += 2;
     }
     counters.flips += flips;
     counters.predicates.incircle_calls += decided;
+    counters.predicates.orient2d_calls += orient_decided;
 }
 
 HalfedgeIndex DelaunayKernel::find_edge(VertexIndex a, VertexIndex b) const {
@@ -613,26 +616,38 @@ void DelaunayKernel::finish(Triangulation& out) {
     const VertexIndex* gid = gid_.data();
     VertexIndex hull_start = kNone;
     std::size_t hull_edges = 0;
-    for (TriangleIndex t = 0; t < nt; ++t) {
-        const HalfedgeIndex f0 = first[t];
-        if (f0 == kNone) continue;
-        for (HalfedgeIndex k = 0; k < 3; ++k) {
-            const HalfedgeIndex e = 3 * t + k, ne = f0 + k;
-            const VertexIndex v = gid[tri[e]];
-            tri[ne] = v;
-            const HalfedgeIndex old = twin[e];
-            const TriangleIndex old_t = triangle_of(old);
-            const HalfedgeIndex across = first[old_t];
-            const HalfedgeIndex tw = across == kNone ? kNone : across + (old - 3 * old_t);
-            twin[ne] = tw;
-            if (tw == kNone) {
-                vertex_edge[v] = ne;
-                hull_start = std::min(hull_start, v);
-                ++hull_edges;
-            } else if (vertex_edge[v] == kNone) {
-                vertex_edge[v] = ne;
-            }
+    const HalfedgeIndex* first_of = first.data();
+    const auto moved = [first_of](HalfedgeIndex old) {  // old's index once compacted, kNone for a ghost's
+        const TriangleIndex old_t = triangle_of(old);
+        const HalfedgeIndex across = first_of[old_t];
+        return across == kNone ? kNone : across + (old - 3 * old_t);
+    };
+    const auto leave = [&](VertexIndex v, HalfedgeIndex ne, HalfedgeIndex tw) {
+        if (tw == kNone) {
+            vertex_edge[v] = ne;
+            hull_start = std::min(hull_start, v);
+            ++hull_edges;
+        } else if (vertex_edge[v] == kNone) {
+            vertex_edge[v] = ne;
         }
+    };
+    for (TriangleIndex t = 0; t < nt; ++t) {
+        const HalfedgeIndex f0 = first_of[t];
+        if (f0 == kNone) continue;
+        // The three halfedges written out; all read before any is written
+        // (f0 <= 3t, so the writes land on this triangle or earlier ones).
+        const HalfedgeIndex e0 = 3 * t;
+        const VertexIndex v0 = gid[tri[e0]], v1 = gid[tri[e0 + 1]], v2 = gid[tri[e0 + 2]];
+        const HalfedgeIndex w0 = moved(twin[e0]), w1 = moved(twin[e0 + 1]), w2 = moved(twin[e0 + 2]);
+        tri[f0] = v0;
+        tri[f0 + 1] = v1;
+        tri[f0 + 2] = v2;
+        twin[f0] = w0;
+        twin[f0 + 1] = w1;
+        twin[f0 + 2] = w2;
+        leave(v0, f0, w0);
+        leave(v1, f0 + 1, w1);
+        leave(v2, f0 + 2, w2);
     }
     tri_.resize(3 * static_cast<std::size_t>(count));
     twin_.resize(3 * static_cast<std::size_t>(count));

@@ -213,14 +213,25 @@ private:
         box_.add(p);
         filter_.set(box_);
     }
-    /// Appends a local vertex for caller id v.
-    VertexIndex add_local(VertexIndex v, Point2 p);
+    /// Appends a local vertex for caller id v (inline: once per insertion).
+    VertexIndex add_local(VertexIndex v, Point2 p) {
+        const auto l = static_cast<VertexIndex>(pts_.size());
+        pts_.push_back(p);
+        gid_.push_back(v);
+        if (v >= point_count_) point_count_ = static_cast<std::size_t>(v) + 1;
+        if (track_) {
+            if (lid_.size() <= v) lid_.resize(v + 1, kNone);
+            lid_[v] = l;
+            vertex_edge_.push_back(kNone);
+        }
+        return l;
+    }
     /// The split and the flips of an insertion at `at` (a triangle's first
     /// halfedge, or the halfedge p lies on), with or without the tracking
     /// (kTrack == track_: no per-flip test of the mode).
     template <bool kTrack>
     void place(bool on_edge, HalfedgeIndex at, VertexIndex p);
-    /// Each returns how many edges it queued in stack_[0, n).
+    /// Each returns how many edges it queued (the first n pairs of stack_).
     template <bool kTrack>
     std::size_t split_triangle(TriangleIndex t, VertexIndex p);
     template <bool kTrack>
@@ -228,8 +239,9 @@ private:
     /// Lawson flips from the `queued` edges in stack_ (apex p each).
     template <bool kTrack>
     void legalize(VertexIndex p, std::size_t queued);
-    /// Lawson's test of legalize() for T2 = (b, a, q) and apex p when a or b
-    /// is the ghost, and when the box filter leaves incircle undecided.
+    /// Lawson's test of legalize() for T2 = (b, a, q) and apex p when the
+    /// box filter leaves it undecided: a or b the ghost (orient2d), else
+    /// incircle.
     [[nodiscard]] bool must_flip_hull(VertexIndex a, VertexIndex b, VertexIndex q, VertexIndex p);
     [[nodiscard]] bool must_flip_exact(VertexIndex a, VertexIndex b, VertexIndex q, VertexIndex p);
 
@@ -243,7 +255,7 @@ private:
     std::vector<HalfedgeIndex> twin_;  ///< same size as tri_
     std::size_t used_ = 0;             ///< halfedges in use
     std::vector<HalfedgeIndex> vertex_edge_;
-    std::vector<HalfedgeIndex> stack_;  ///< legalize's queue, used as [0, top); sized to capacity
+    std::vector<HalfedgeIndex> stack_;  ///< legalize's queue: (halfedge, next) pairs; sized to capacity
     std::vector<VertexIndex> removed_;
     TriangleIndex last_ = kNone;
     Box2 box_;         ///< holds every point the predicates see (pts_ and the point being inserted)
