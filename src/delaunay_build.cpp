@@ -2,6 +2,13 @@
 // order (BRIO rounds, each along a Hilbert curve), then the incremental
 // kernel (delaunay_kernel.cpp); the all-collinear case; point location and
 // edge lookup on the finished triangulation.
+//
+// Cost (syn0, callgrind, session 7): insertion_order for the 1 203 subset
+// triangulations (109 000 points) 33.7 -> 23.0 M, about 210 instructions a
+// point: the Hilbert table indexed by the coordinates' nibbles (the bit
+// interleaving and the table loop were two thirds), and keys for small
+// sets computed as 16-bit prefixes first, the rest only where two points
+// share one (rare below 4096 points).
 #include <algorithm>
 #include <cmath>
 

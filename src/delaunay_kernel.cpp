@@ -15,7 +15,18 @@
 // flip are written out in its loop (the call to must_flip and the copies of
 // its points were a third of a test); a new triangle is three stores into
 // arrays kept at their capacity instead of six push_backs (split_triangle
-// 66 -> 41 M); finish 97 -> 86 M.
+// 66 -> 41 M); finish 97 -> 86 M. Then, for the 1 203 subset
+// triangulations (triangulate_subset, 109 000 insertions, 420 000 walk
+// steps, 811 000 flip tests, 242 000 flips; same steps and triangles): the
+// walk keeps each corner's difference to p and carries the crossed edge's
+// two into the next triangle (one difference and one remainder per step,
+// the ghost test on the apex alone), split and legalize are specialised on
+// the tracking mode, the ghost-T2 flip test goes through the box filter in
+// the loop (must_flip_hull cost 98 instructions a call), finish compacts
+// three halfedges at a time: DelaunayKernel::insert there 176.8 -> 151.3 M
+// inclusive, split_triangle 19.4 -> 11.3 M, finish 32.3 -> 27.3 M. What is
+// left is mostly the incircle arithmetic (~50 of ~115 instructions a flip
+// test) and the per-halfedge work of finish.
 #include "delaunay_kernel.hpp"
 
 #include <algorithm>
