@@ -429,47 +429,10 @@ void DelaunayKernel::legalize(VertexIndex p, std::size_t queued) {
     std::size_t top = queued, room = stack_.size() / 2;
     const double err = filter_.incircle_err, orient_err = filter_.orient2d_err;
     std::uint64_t flips = 0, decided = 0, orient_decided = 0;
-    while (top > 0) {
-        --top;
-        const HalfedgeIndex e = queue[2 * top], e1 = queue[2 * top + 1];  // e1 == next_halfedge(e)
-        const HalfedgeIndex f = twin[e];
-        const HalfedgeIndex f2 = prev_halfedge(f);
-        const VertexIndex a = tri[e], b = tri[e1], q = tri[f2];  // and tri[prev_halfedge(e)] == p
-        if (q == kGhost) continue;  // T1 = (a, b, p) is real: p is inside the hull
-        bool flip;
-        if (a == kGhost || b == kGhost) {
-            // T2 is a ghost: flip iff p is strictly beyond its hull edge
-            // (see must_flip_hull), orient2d(u, w, p) > 0 through the box
-            // filter (BoxFilter::orient2d's evaluation).
-            const Point2 u = a == kGhost ? pts[q] : pts[a], w = a == kGhost ? pts[b] : pts[q];
-            const double det = (u.x - pp.x) * (w.y - pp.y) - (u.y - pp.y) * (w.x - pp.x);
-            if (std::fabs(det) > orient_err) {
-                ++orient_decided;
-                flip = det > 0;
-            } else {
-                flip = must_flip_hull(a, b, q, p);
-            }
-        } else {
-            const double adx = pts[b].x - pp.x, ady = pts[b].y - pp.y;
-            const double bdx = pts[a].x - pp.x, bdy = pts[a].y - pp.y;
-            const double cdx = pts[q].x - pp.x, cdy = pts[q].y - pp.y;
-            const double alift = adx * adx + ady * ady;
-            const double blift = bdx * bdx + bdy * bdy;
-            const double clift = cdx * cdx + cdy * cdy;
-            const double det = alift * (bdx * cdy - cdx * bdy) + blift * (cdx * ady - adx * cdy) +
-                               clift * (adx * bdy - bdx * ady);
-            if (std::fabs(det) > err) {
-                ++decided;
-                flip = det > 0;
-            } else {
-                flip = must_flip_exact(a, b, q, p);
-            }
-        }
-        if (!flip) continue;
-        if (kTrack && record_removed_) {
-            removed_.push_back(a == kGhost ? kGhost : gid_[a]);
-            removed_.push_back(b == kGhost ? kGhost : gid_[b]);
-        }
+    const bool record = kTrack && record_removed_;
+    // The flip of a-b (the queue has room for two more).
+    const auto flip_edge = [&](HalfedgeIndex e, HalfedgeIndex e1, HalfedgeIndex f, HalfedgeIndex f2, VertexIndex a,
+                               VertexIndex b, VertexIndex q) {
         const HalfedgeIndex f1 = next_halfedge(f);
         const HalfedgeIndex he1 = twin[e1], hf1 = twin[f1];
         tri[e1] = q;
@@ -484,14 +447,76 @@ void DelaunayKernel::legalize(VertexIndex p, std::size_t queued) {
             vertex_edge[q] = e1;
         }
         ++flips;
+        queue[2 * top] = e, queue[2 * top + 1] = e1;  // T1' = (a, q, p): e = a -> q, e1 = q -> p
+        queue[2 * top + 2] = f2, queue[2 * top + 3] = f;  // T2' = (b, p, q): f2 = q -> b, f = b -> p
+        top += 2;
+    };
+    // The inner loop makes no calls (so that its values stay in registers):
+    // a test the filters leave undecided, a flip when the queue is full or
+    // the removed edges are listed, leave it for the code after it, which
+    // then resumes with the same queue.
+    enum class Stop { Empty, Undecided, Flip };
+    for (;;) {
+        Stop stop = Stop::Empty;
+        HalfedgeIndex e = 0, e1 = 0, f = 0, f2 = 0;
+        VertexIndex a = 0, b = 0, q = 0;
+        while (top > 0) {
+            --top;
+            e = queue[2 * top], e1 = queue[2 * top + 1];  // e1 == next_halfedge(e)
+            f = twin[e];
+            f2 = prev_halfedge(f);
+            a = tri[e], b = tri[e1], q = tri[f2];  // and tri[prev_halfedge(e)] == p
+            if (q == kGhost) continue;  // T1 = (a, b, p) is real: p is inside the hull
+            bool flip;
+            if (a == kGhost || b == kGhost) {
+                // T2 is a ghost: flip iff p is strictly beyond its hull edge
+                // (see must_flip_hull), orient2d(u, w, p) > 0 through the box
+                // filter (BoxFilter::orient2d's evaluation).
+                const Point2 u = a == kGhost ? pts[q] : pts[a], w = a == kGhost ? pts[b] : pts[q];
+                const double det = (u.x - pp.x) * (w.y - pp.y) - (u.y - pp.y) * (w.x - pp.x);
+                if (!(std::fabs(det) > orient_err)) {
+                    stop = Stop::Undecided;
+                    break;
+                }
+                ++orient_decided;
+                flip = det > 0;
+            } else {
+                const double adx = pts[b].x - pp.x, ady = pts[b].y - pp.y;
+                const double bdx = pts[a].x - pp.x, bdy = pts[a].y - pp.y;
+                const double cdx = pts[q].x - pp.x, cdy = pts[q].y - pp.y;
+                const double alift = adx * adx + ady * ady;
+                const double blift = bdx * bdx + bdy * bdy;
+                const double clift = cdx * cdx + cdy * cdy;
+                const double det = alift * (bdx * cdy - cdx * bdy) + blift * (cdx * ady - adx * cdy) +
+                                   clift * (adx * bdy - bdx * ady);
+                if (!(std::fabs(det) > err)) {
+                    stop = Stop::Undecided;
+                    break;
+                }
+                ++decided;
+                flip = det > 0;
+            }
+            if (!flip) continue;
+            if (record || top + 2 > room) {
+                stop = Stop::Flip;
+                break;
+            }
+            flip_edge(e, e1, f, f2, a, b, q);
+        }
+        if (stop == Stop::Empty) break;
+        if (stop == Stop::Undecided &&
+            !(a == kGhost || b == kGhost ? must_flip_hull(a, b, q, p) : must_flip_exact(a, b, q, p)))
+            continue;
+        if (record) {
+            removed_.push_back(a == kGhost ? kGhost : gid_[a]);
+            removed_.push_back(b == kGhost ? kGhost : gid_[b]);
+        }
         if (top + 2 > room) {
             stack_.resize(4 * room);
             queue = stack_.data();
             room = stack_.size() / 2;
         }
-        queue[2 * top] = e, queue[2 * top + 1] = e1;  // T1' = (a, q, p): e = a -> q, e1 = q -> p
-        queue[2 * top + 2] = f2, queue[2 * top + 3] = f;  // T2' = (b, p, q): f2 = q -> b, f = b -> p
-        top += 2;
+        flip_edge(e, e1, f, f2, a, b, q);
     }
     counters.flips += flips;
     counters.predicates.incircle_calls += decided;
