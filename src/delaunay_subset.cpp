@@ -40,7 +40,11 @@ Triangulation triangulate_subset(const SubdividedSlice& sub, const std::vector<s
 std::vector<std::uint8_t> label_triangles(const SubdividedSlice& sub, const Triangulation& dt,
                                           const std::vector<std::uint32_t>& contours) {
     const std::size_t nt = dt.triangle_count();
-    std::vector<std::uint8_t> label(nt, 0);
+    // label doubles as the visited mark (kUnset until reached); the parity
+    // of a triangle does not depend on the order it is reached in, and the
+    // triangles are connected, so every one is reached.
+    constexpr std::uint8_t kUnset = 0xff;
+    std::vector<std::uint8_t> label(nt, kUnset);
     if (nt == 0) return label;
     std::vector<std::uint8_t> selected(sub.contour_count(), 0);
     for (const std::uint32_t c : contours) selected[c] = 1;
@@ -54,22 +58,29 @@ std::vector<std::uint8_t> label_triangles(const SubdividedSlice& sub, const Tria
     for (HalfedgeIndex e = 0; e < dt.halfedges.size() && seed == kNone; ++e)
         if (dt.halfedges[e] == kNone) seed = e;
     assert(seed != kNone);
-    std::vector<std::uint8_t> seen(nt, 0);
     std::vector<TriangleIndex> stack;
+    stack.reserve(nt);
     const TriangleIndex t0 = triangle_of(seed);
     label[t0] = boundary(seed) ? 1 : 0;
-    seen[t0] = 1;
     stack.push_back(t0);
+    const HalfedgeIndex* twin = dt.halfedges.data();
     while (!stack.empty()) {
         const TriangleIndex t = stack.back();
         stack.pop_back();
-        for (int k = 0; k < 3; ++k) {
-            const HalfedgeIndex e = 3 * t + k, f = dt.halfedges[e];
-            if (f == kNone || seen[triangle_of(f)]) continue;
-            seen[triangle_of(f)] = 1;
-            label[triangle_of(f)] = static_cast<std::uint8_t>(label[t] ^ (boundary(e) ? 1 : 0));
-            stack.push_back(triangle_of(f));
-        }
+        const std::uint8_t lt = label[t];
+        const auto cross = [&](HalfedgeIndex e, HalfedgeIndex next_e) {
+            const HalfedgeIndex f = twin[e];
+            if (f == kNone) return;
+            const TriangleIndex u = triangle_of(f);
+            if (label[u] != kUnset) return;
+            const VertexIndex a = dt.triangles[e], b = dt.triangles[next_e];
+            const bool wall = selected[sub.contour_of[a]] && sub.is_subsegment(a, b);
+            label[u] = static_cast<std::uint8_t>(lt ^ (wall ? 1 : 0));
+            stack.push_back(u);
+        };
+        cross(3 * t, 3 * t + 1);
+        cross(3 * t + 1, 3 * t + 2);
+        cross(3 * t + 2, 3 * t);
     }
     return label;
 }
