@@ -22,8 +22,9 @@
 // two into the next triangle (one difference and one remainder per step,
 // the ghost test on the apex alone), split and legalize are specialised on
 // the tracking mode, the ghost-T2 flip test goes through the box filter in
-// the loop (must_flip_hull cost 98 instructions a call), finish compacts
-// three halfedges at a time: DelaunayKernel::insert there 176.8 -> 151.3 M
+// the loop (must_flip_hull cost 98 instructions a call) and the decided
+// tests run in an inner loop without calls (fewer spills), finish compacts
+// three halfedges at a time: DelaunayKernel::insert there 176.8 -> 150.1 M
 // inclusive, split_triangle 19.4 -> 11.3 M, finish 32.3 -> 27.3 M. What is
 // left is mostly the incircle arithmetic (~50 of ~115 instructions a flip
 // test) and the per-halfedge work of finish.

@@ -3,10 +3,11 @@
 // the inside / outside labels of triangles for a set of contours.
 //
 // Cost (callgrind, session 7): triangulate_subset on syn0, 1 203 calls and
-// 109 000 points, 264.9 -> 221.3 M (about 2 000 instructions a point: the
-// kernel's build 162 M, finish 27 M, insertion order 23 M, the debug check
+// 109 000 points, 264.9 -> 220.1 M (about 2 000 instructions a point: the
+// kernel's build 161 M, finish 27 M, insertion order 23 M, the debug check
 // of the subsegments below 6 M); on femur500 (971 calls of ~80 points)
-// 192.6 -> 162.2 M. The per-call fixed part (allocations, the kernel's
+// 192.6 -> 161.2 M. label_triangles on syn0 18.0 -> 12.5 M once its label
+// is also the visited mark. The per-call fixed part (allocations, the kernel's
 // zero-filled arrays, vertex_edge over the whole slice) is about 7 %.
 #include <cassert>
 
