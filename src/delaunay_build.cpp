@@ -2,6 +2,13 @@
 // order (BRIO rounds, each along a Hilbert curve), then the incremental
 // kernel (delaunay_kernel.cpp); the all-collinear case; point location and
 // edge lookup on the finished triangulation.
+//
+// Cost (syn0, callgrind, session 7): insertion_order for the 1 203 subset
+// triangulations (109 000 points) 33.7 -> 23.0 M, about 210 instructions a
+// point: the Hilbert table indexed by the coordinates' nibbles (the bit
+// interleaving and the table loop were two thirds), and keys for small
+// sets computed as 16-bit prefixes first, the rest only where two points
+// share one (rare below 4096 points).
 #include <algorithm>
 #include <cmath>
 
@@ -43,8 +50,11 @@ constexpr std::uint32_t hilbert_level(std::uint32_t bx, std::uint32_t by, std::u
 constexpr int kTableLevels = 4;
 constexpr std::uint32_t kTableInputs = 1u << (2 * kTableLevels);  // (x, y) bits of 4 levels
 
-/// kTableLevels levels at once: entry [state * 256 + (x3 y3 x2 y2 x1 y1 x0 y0
-/// bits)] holds the four digits (low 8 bits) and the next state (bits 8-9).
+/// kTableLevels levels at once: entry [state * 256 + (x3 x2 x1 x0 y3 y2 y1
+/// y0 bits)] holds the four digits (low 8 bits) and the next state (bits
+/// 8-9). Indexed by the four bits of each coordinate side by side, so that
+/// no bit interleaving is needed (the digits are those of the interleaved
+/// curve all the same).
 struct HilbertTable {
     std::uint16_t step[4 * kTableInputs] = {};
     constexpr HilbertTable() {
@@ -52,7 +62,7 @@ struct HilbertTable {
             for (std::uint32_t in = 0; in < kTableInputs; ++in) {
                 std::uint32_t s2 = st, digits = 0;
                 for (int level = kTableLevels - 1; level >= 0; --level) {
-                    const std::uint32_t bx = (in >> (2 * level + 1)) & 1u, by = (in >> (2 * level)) & 1u;
+                    const std::uint32_t bx = (in >> (kTableLevels + level)) & 1u, by = (in >> level) & 1u;
                     digits = (digits << 2) | hilbert_level(bx, by, s2);
                 }
                 step[st * kTableInputs + in] = static_cast<std::uint16_t>((s2 << 8) | digits);
@@ -61,34 +71,47 @@ struct HilbertTable {
     }
 };
 constexpr HilbertTable kHilbertTable{};
-static_assert(kHilbertBits % kTableLevels == 0, "the table consumes four levels per step");
+static_assert(kHilbertBits == 6 * kTableLevels, "hilbert_key takes six table steps");
 
-/// The bits of v (below 2^24) spread to the even bit positions.
-constexpr std::uint64_t spread_bits(std::uint32_t v) {
-    std::uint64_t x = v;
-    x = (x | (x << 16)) & 0x0000ffff0000ffffull;
-    x = (x | (x << 8)) & 0x00ff00ff00ff00ffull;
-    x = (x | (x << 4)) & 0x0f0f0f0f0f0f0f0full;
-    x = (x | (x << 2)) & 0x3333333333333333ull;
-    x = (x | (x << 1)) & 0x5555555555555555ull;
-    return x;
+/// One table step of the curve at bit `shift` of the cell coordinates:
+/// appends four digits to d, updates state.
+inline void hilbert_step(std::uint32_t x, std::uint32_t y, int shift, std::uint64_t& d, std::uint32_t& state) {
+    const std::uint32_t in = (((x >> shift) & 15u) << kTableLevels) | ((y >> shift) & 15u);
+    const std::uint32_t e = kHilbertTable.step[state * kTableInputs + in];
+    d = (d << (2 * kTableLevels)) | (e & 0xffu);
+    state = e >> 8;
 }
 
-/// Distance along the Hilbert curve of cell (x, y) of a 2^kHilbertBits grid:
-/// the bits interleaved (x above y at every level), then the state machine
-/// four levels per step, most significant first.
+/// Distance along the Hilbert curve of cell (x, y) of a 2^kHilbertBits grid
+/// (x above y at every level): the state machine four levels per table
+/// step, most significant first, written out (the loop and the bit
+/// interleaving were two thirds of insertion_order).
 std::uint64_t hilbert_key(std::uint32_t x, std::uint32_t y) {
-    const std::uint64_t interleaved = (spread_bits(x) << 1) | spread_bits(y);
     std::uint64_t d = 0;
     std::uint32_t state = 0;
-    for (int i = kHilbertBits - kTableLevels; i >= 0; i -= kTableLevels) {
-        const auto in = static_cast<std::uint32_t>(interleaved >> (2 * i)) & (kTableInputs - 1);
-        const std::uint32_t e = kHilbertTable.step[state * kTableInputs + in];
-        d = (d << (2 * kTableLevels)) | (e & 0xffu);
-        state = e >> 8;
-    }
+    hilbert_step(x, y, 20, d, state);
+    hilbert_step(x, y, 16, d, state);
+    hilbert_step(x, y, 12, d, state);
+    hilbert_step(x, y, 8, d, state);
+    hilbert_step(x, y, 4, d, state);
+    hilbert_step(x, y, 0, d, state);
     return d;
 }
+
+/// The top 16 bits of hilbert_key(x, y) (its first two table steps).
+std::uint64_t hilbert_prefix(std::uint32_t x, std::uint32_t y) {
+    std::uint64_t d = 0;
+    std::uint32_t state = 0;
+    hilbert_step(x, y, 20, d, state);
+    hilbert_step(x, y, 16, d, state);
+    return d;
+}
+
+/// Bits of hilbert_key below its prefix.
+constexpr int kPrefixShift = 2 * kHilbertBits - 16;
+/// Up to this many points the keys start as prefixes (a 256 x 256 grid):
+/// few points share a prefix cell, and only those get the rest of the key.
+constexpr std::size_t kPrefixMaxPoints = 4096;
 
 /// Biased randomized insertion order (Amenta, Choi, Rote 2003): rounds of
 /// geometrically growing size, each in Hilbert order. A point's round comes
@@ -103,8 +126,9 @@ std::uint64_t brio_round(VertexIndex id) {
     std::uint64_t h = (static_cast<std::uint64_t>(id) + 1) * 0x9e3779b97f4a7c15ull;
     h = (h ^ (h >> 31)) * 0xbf58476d1ce4e5b9ull;
     h ^= h >> 29;
-    int trailing_ones = 0;
-    while (trailing_ones < kBrioRounds && ((h >> trailing_ones) & 1u)) ++trailing_ones;
+    // The trailing ones of h, at most kBrioRounds: the bit kBrioRounds of
+    // the mask stops the count there.
+    const int trailing_ones = __builtin_ctzll(~h | (std::uint64_t{1} << kBrioRounds));
     return static_cast<std::uint64_t>(kBrioRounds - trailing_ones);
 }
 
@@ -142,21 +166,50 @@ std::vector<VertexIndex> insertion_order(const std::vector<Point2>& points, std:
     raw.resize(n);
     keyed.resize(n);
     std::vector<std::uint32_t> start((std::size_t{1} << bucket_bits) + 1, 0);
+    // Small sets (every mapping group's slice side): keys with the prefix
+    // only, the rest computed below for the points whose (round, prefix)
+    // another point shares. The order is the same: (round, prefix, rest, id)
+    // lexicographically is (key, id). The buckets only see the prefix
+    // (shift >= kPrefixShift).
+    const bool prefix_first = n <= kPrefixMaxPoints;
+    static_assert(2 * kHilbertBits + kBrioRoundBits - kBucketBits >= kPrefixShift, "buckets within the prefix");
+    const auto cell_of = [&](VertexIndex v, std::uint32_t& x, std::uint32_t& y) {
+        const Point2 p = points[v];
+        x = cell(p.x, box.lo.x, scale);
+        y = cell(p.y, box.lo.y, scale);
+    };
     for (std::size_t i = 0; i < n; ++i) {
-        const Point2 p = points[ids[i]];
-        raw[i] = {(brio_round(ids[i]) << (2 * kHilbertBits)) |
-                      hilbert_key(cell(p.x, box.lo.x, scale), cell(p.y, box.lo.y, scale)),
-                  ids[i]};
+        std::uint32_t x, y;
+        cell_of(ids[i], x, y);
+        const std::uint64_t h = prefix_first ? hilbert_prefix(x, y) << kPrefixShift : hilbert_key(x, y);
+        raw[i] = {(brio_round(ids[i]) << (2 * kHilbertBits)) | h, ids[i]};
         ++start[(raw[i].key >> shift) + 1];
     }
     for (std::size_t b = 1; b < start.size(); ++b) start[b] += start[b - 1];
-    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) keyed[fill[raw[i].key >> shift]++] = raw[i];
+    // The scatter advances start[b] to the end of bucket b (the old start[b + 1]).
+    for (std::size_t i = 0; i < n; ++i) keyed[start[raw[i].key >> shift]++] = raw[i];
     const auto less = [](const Keyed& l, const Keyed& r) {
         return l.key < r.key || (l.key == r.key && l.id < r.id);
     };
-    for (std::size_t b = 0; b + 1 < start.size(); ++b)
-        if (start[b + 1] - start[b] > 1) std::sort(keyed.begin() + start[b], keyed.begin() + start[b + 1], less);
+    for (std::size_t b = 0, begin = 0; b + 1 < start.size(); begin = start[b++])
+        if (start[b] - begin > 1) std::sort(keyed.begin() + begin, keyed.begin() + start[b], less);
+    if (prefix_first) {
+        // Runs of one (round, prefix): the rest of their keys, then (key, id).
+        constexpr std::uint64_t kRest = (std::uint64_t{1} << kPrefixShift) - 1;
+        for (std::size_t i = 0; i < n;) {
+            std::size_t j = i + 1;
+            while (j < n && keyed[j].key == keyed[i].key) ++j;
+            if (j - i > 1) {
+                for (std::size_t k = i; k < j; ++k) {
+                    std::uint32_t x, y;
+                    cell_of(keyed[k].id, x, y);
+                    keyed[k].key |= hilbert_key(x, y) & kRest;
+                }
+                std::sort(keyed.begin() + i, keyed.begin() + j, less);
+            }
+            i = j;
+        }
+    }
     for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = keyed[i].id;
     return ids;
 }

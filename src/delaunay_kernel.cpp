@@ -15,7 +15,19 @@
 // flip are written out in its loop (the call to must_flip and the copies of
 // its points were a third of a test); a new triangle is three stores into
 // arrays kept at their capacity instead of six push_backs (split_triangle
-// 66 -> 41 M); finish 97 -> 86 M.
+// 66 -> 41 M); finish 97 -> 86 M. Then, for the 1 203 subset
+// triangulations (triangulate_subset, 109 000 insertions, 420 000 walk
+// steps, 811 000 flip tests, 242 000 flips; same steps and triangles): the
+// walk keeps each corner's difference to p and carries the crossed edge's
+// two into the next triangle (one difference and one remainder per step,
+// the ghost test on the apex alone), split and legalize are specialised on
+// the tracking mode, the ghost-T2 flip test goes through the box filter in
+// the loop (must_flip_hull cost 98 instructions a call) and the decided
+// tests run in an inner loop without calls (fewer spills), finish compacts
+// three halfedges at a time: DelaunayKernel::insert there 176.8 -> 150.1 M
+// inclusive, split_triangle 19.4 -> 11.3 M, finish 32.3 -> 27.3 M. What is
+// left is mostly the incircle arithmetic (~50 of ~115 instructions a flip
+// test) and the per-halfedge work of finish.
 #include "delaunay_kernel.hpp"
 
 #include <algorithm>
@@ -55,20 +67,7 @@ void BoxFilter::set(const Box2& box) {
 }
 
 DelaunayKernel::DelaunayKernel(std::size_t point_count, bool tracking)
-    : point_count_(point_count), track_(tracking), record_removed_(tracking) {}
-
-VertexIndex DelaunayKernel::add_local(VertexIndex v, Point2 p) {
-    const auto l = static_cast<VertexIndex>(pts_.size());
-    pts_.push_back(p);
-    gid_.push_back(v);
-    if (v >= point_count_) point_count_ = static_cast<std::size_t>(v) + 1;
-    if (track_) {
-        if (lid_.size() <= v) lid_.resize(v + 1, kNone);
-        lid_[v] = l;
-        vertex_edge_.push_back(kNone);
-    }
-    return l;
-}
+    : point_count_(point_count), track_(tracking), record_removed_(tracking), stack_(32) {}
 
 void DelaunayKernel::grow() {
     const std::size_t size = std::max<std::size_t>(24, 2 * tri_.size());
@@ -175,108 +174,173 @@ InsertResult DelaunayKernel::insert(VertexIndex gv, Point2 p, HalfedgeIndex hint
     removed_.clear();
     PredicateCounters* pc = &counters.predicates;
     cover(p);
+    const VertexIndex* tri = tri_.data();
+    const HalfedgeIndex* twin = twin_.data();
+    const Point2* pts = pts_.data();
+    const double err = filter_.orient2d_err;
 
     // Visibility walk. Start in a real triangle.
     TriangleIndex t = hint == kNone ? last_ : triangle_of(hint);
     if (is_ghost(t)) {
         for (int k = 0; k < 3; ++k) {
             const HalfedgeIndex e = 3 * t + k;
-            if (tri_[e] != kGhost && tri_[next_halfedge(e)] != kGhost) {
-                t = triangle_of(twin_[e]);
+            if (tri[e] != kGhost && tri[next_halfedge(e)] != kGhost) {
+                t = triangle_of(twin[e]);
                 break;
             }
         }
     }
-    HalfedgeIndex entry = kNone;
+    // orient2d(pts[a], pts[b], p) from the corners' differences to p: the
+    // box filter's determinant exactly as BoxFilter::orient2d evaluates it
+    // ((a - p).x (b - p).y - (a - p).y (b - p).x), so the same signs; each
+    // corner's difference is computed once per walk step and the two of the
+    // edge crossed are carried into the next triangle.
+    struct Diff {
+        double x, y;
+    };
+    const auto diff = [&](VertexIndex v) { return Diff{pts[v].x - p.x, pts[v].y - p.y}; };
+    const auto orient = [&](VertexIndex a, Diff da, VertexIndex b, Diff db) {
+        const double det = da.x * db.y - da.y * db.x;
+        if (std::fabs(det) > err) {  // det > err || -det > err
+            ++pc->orient2d_calls;
+            return det > 0 ? Sign::Positive : Sign::Negative;
+        }
+        return cmbg::orient2d(pts[a], pts[b], p, pc);
+    };
+    std::uint64_t steps = 1;
+    Sign s[3] = {Sign::Positive, Sign::Positive, Sign::Positive};
+    HalfedgeIndex base = 3 * t;
     Where where = Where::Inside;
     HalfedgeIndex at = kNone;
-    for (;;) {
-        ++counters.walk_steps;
-        Sign s[3] = {Sign::Positive, Sign::Positive, Sign::Positive};
-        // Edges from the one after the entry edge on, counter-clockwise.
-        int corner = entry == kNone ? 0 : kNextCorner[entry - 3 * t];
-        bool moved = false;
-        for (int j = 0; j < 3; ++j, corner = kNextCorner[corner]) {
-            const HalfedgeIndex e = 3 * t + corner;
-            if (e == entry) continue;  // p is strictly on the inner side of it
-            s[corner] = filter_.orient2d(pts_[tri_[e]], pts_[tri_[next_halfedge(e)]], p, pc);
-            if (s[corner] == Sign::Negative) {
-                entry = twin_[e];
-                t = triangle_of(entry);
-                moved = true;
+    {
+        // The first triangle: its three edges from corner 0 on.
+        const VertexIndex v[3] = {tri[base], tri[base + 1], tri[base + 2]};
+        const Diff d[3] = {diff(v[0]), diff(v[1]), diff(v[2])};
+        int k = 0;
+        for (; k < 3; ++k) {
+            const int k1 = kNextCorner[k];
+            s[k] = orient(v[k], d[k], v[k1], d[k1]);
+            if (s[k] == Sign::Negative) break;
+        }
+        if (k < 3) {
+            // Across v[k] -> v[k1]: its twin entry runs a -> b = v[k1] -> v[k].
+            HalfedgeIndex entry = twin[base + k];
+            VertexIndex a = v[kNextCorner[k]], b = v[k];
+            Diff da = d[kNextCorner[k]], db = d[k];
+            for (;;) {
+                const HalfedgeIndex ce = entry % 3;
+                base = entry - ce;
+                const int c1 = kNextCorner[ce], c2 = kNextCorner[c1];
+                const VertexIndex x = tri[base + c2];  // the apex; a and b are real
+                if (x == kGhost) {
+                    where = Where::Outside;
+                    at = entry;
+                    break;
+                }
+                ++steps;
+                const Diff dx = diff(x);
+                // The entry edge is strictly behind p; then b -> x, x -> a.
+                s[ce] = Sign::Positive;
+                s[c1] = orient(b, db, x, dx);
+                if (s[c1] == Sign::Negative) {
+                    entry = twin[base + c1];  // x -> b
+                    a = x;
+                    da = dx;
+                    continue;
+                }
+                s[c2] = orient(x, dx, a, da);
+                if (s[c2] == Sign::Negative) {
+                    entry = twin[base + c2];  // a -> x
+                    b = x;
+                    db = dx;
+                    continue;
+                }
                 break;
             }
         }
-        if (moved) {
-            if (is_ghost(t)) {
-                where = Where::Outside;
-                at = entry;
-                break;
-            }
-            continue;
-        }
+    }
+    counters.walk_steps += steps;
+    if (where != Where::Outside) {
         int zeros = 0, zk = -1;
         for (int k = 0; k < 3; ++k)
             if (s[k] == Sign::Zero) ++zeros, zk = (zk < 0 ? k : zk);
         if (zeros == 0) {
-            where = Where::Inside;
-            at = 3 * t;
+            at = base;
         } else if (zeros == 1) {
             where = Where::OnEdge;
-            at = 3 * t + zk;
+            at = base + zk;
         } else {
             assert(zeros == 2);
             // The vertex shared by the two zero edges: the end of the first.
             const int k2 = (s[(zk + 1) % 3] == Sign::Zero) ? zk : (zk + 2) % 3;
             where = Where::OnVertex;
-            at = next_halfedge(3 * t + k2);
+            at = next_halfedge(base + k2);
         }
-        break;
     }
 
     if (where == Where::OnVertex) {
-        duplicates.push_back({gv, gid_[tri_[at]]});
-        return {false, gid_[tri_[at]]};
+        duplicates.push_back({gv, gid_[tri[at]]});
+        return {false, gid_[tri[at]]};
     }
     const VertexIndex v = add_local(gv, p);
-    if (where == Where::OnEdge) {
-        ++counters.edge_splits;
-        split_edge(at, v);
-    } else {
-        split_triangle(triangle_of(at), v);
-    }
-    legalize(v);
+    if (where == Where::OnEdge) ++counters.edge_splits;
+    if (track_)
+        place<true>(where == Where::OnEdge, at, v);
+    else
+        place<false>(where == Where::OnEdge, at, v);
     return {true, kNone};
 }
 
-void DelaunayKernel::split_triangle(TriangleIndex t, VertexIndex p) {
+template <bool kTrack>
+void DelaunayKernel::place(bool on_edge, HalfedgeIndex at, VertexIndex v) {
+    if (on_edge)
+        legalize<kTrack>(v, split_edge<kTrack>(at, v));
+    else
+        legalize<kTrack>(v, split_triangle<kTrack>(triangle_of(at), v));
+}
+
+template <bool kTrack>
+std::size_t DelaunayKernel::split_triangle(TriangleIndex t, VertexIndex p) {
     //        c                    1->3 split: t keeps a -> b and becomes
     //       /|\                   (a, b, p); t1 = (b, c, p), t2 = (c, a, p).
     //      / p \                  The edges opposite p are queued for
     //     /_/ \_\                 legalisation.
     //    a ----- b
+    const TriangleIndex t1 = add_triangles(2), t2 = t1 + 1;  // every slot written below
+    VertexIndex* tri = tri_.data();
+    HalfedgeIndex* twin = twin_.data();
     const HalfedgeIndex e0 = 3 * t, e1 = e0 + 1, e2 = e0 + 2;
-    const VertexIndex a = tri_[e0], b = tri_[e1], c = tri_[e2];
-    const HalfedgeIndex h1 = twin_[e1], h2 = twin_[e2];
-    const TriangleIndex t1 = new_triangle(b, c, p);
-    const TriangleIndex t2 = new_triangle(c, a, p);
-    tri_[e2] = p;
-    link(e1, 3 * t1 + 2);
-    link(e2, 3 * t2 + 1);
-    link(3 * t1, h1);
-    link(3 * t1 + 1, 3 * t2 + 2);
-    link(3 * t2, h2);
-    set_vertex_edge(p, e2);
-    set_vertex_edge(a, e0);
-    set_vertex_edge(b, 3 * t1);
-    set_vertex_edge(c, 3 * t2);
-    stack_.push_back(e0);
-    stack_.push_back(3 * t1);
-    stack_.push_back(3 * t2);
+    const VertexIndex a = tri[e0], b = tri[e1], c = tri[e2];
+    const HalfedgeIndex h1 = twin[e1], h2 = twin[e2];
+    const HalfedgeIndex n1 = 3 * t1, n2 = 3 * t2;
+    tri[n1] = b;
+    tri[n1 + 1] = c;
+    tri[n1 + 2] = p;
+    tri[n2] = c;
+    tri[n2 + 1] = a;
+    tri[n2 + 2] = p;
+    tri[e2] = p;
+    twin[e1] = n1 + 2, twin[n1 + 2] = e1;
+    twin[e2] = n2 + 1, twin[n2 + 1] = e2;
+    twin[n1] = h1, twin[h1] = n1;
+    twin[n1 + 1] = n2 + 2, twin[n2 + 2] = n1 + 1;
+    twin[n2] = h2, twin[h2] = n2;
+    if (kTrack) {
+        set_vertex_edge(p, e2);
+        set_vertex_edge(a, e0);
+        set_vertex_edge(b, n1);
+        set_vertex_edge(c, n2);
+    }
+    HalfedgeIndex* queue = stack_.data();  // (halfedge, its next) pairs
+    queue[0] = e0, queue[1] = e1;
+    queue[2] = n1, queue[3] = n1 + 1;
+    queue[4] = n2, queue[5] = n2 + 1;
     last_ = t;
+    return 3;
 }
 
-void DelaunayKernel::split_edge(HalfedgeIndex e, VertexIndex p) {
+template <bool kTrack>
+std::size_t DelaunayKernel::split_edge(HalfedgeIndex e, VertexIndex p) {
     //          c                 p on edge a -> b of T1 = (a, b, c), whose
     //         / \                twin b -> a is in T2 = (b, a, d) (d may be
     //        /   \               the ghost vertex). 2->4 split:
@@ -299,29 +363,34 @@ void DelaunayKernel::split_edge(HalfedgeIndex e, VertexIndex p) {
     link(f1, 3 * n2 + 2);
     link(3 * n1 + 1, he1);
     link(3 * n2 + 1, hf1);
-    if (record_removed_) {
-        removed_.push_back(gid_[a]);
-        removed_.push_back(gid_[b]);
+    if (kTrack) {
+        if (record_removed_) {
+            removed_.push_back(gid_[a]);
+            removed_.push_back(gid_[b]);
+        }
+        set_vertex_edge(a, e);
+        set_vertex_edge(b, f);
+        set_vertex_edge(c, e2);
+        set_vertex_edge(d, f2);
+        set_vertex_edge(p, e1);
     }
-    set_vertex_edge(a, e);
-    set_vertex_edge(b, f);
-    set_vertex_edge(c, e2);
-    set_vertex_edge(d, f2);
-    set_vertex_edge(p, e1);
-    stack_.push_back(e2);
-    stack_.push_back(3 * n1 + 1);
-    stack_.push_back(f2);
-    stack_.push_back(3 * n2 + 1);
+    HalfedgeIndex* queue = stack_.data();  // (halfedge, its next) pairs
+    queue[0] = e2, queue[1] = e;
+    queue[2] = 3 * n1 + 1, queue[3] = 3 * n1 + 2;
+    queue[4] = f2, queue[5] = f;
+    queue[6] = 3 * n2 + 1, queue[7] = 3 * n2 + 2;
     last_ = triangle_of(e);
+    return 4;
 }
 
 bool DelaunayKernel::must_flip_hull(VertexIndex a, VertexIndex b, VertexIndex q, VertexIndex p) {
     // Points exactly on the hull line but outside the hull edge keep that
     // edge (collinear hull vertices); a point on the edge itself was split
     // into it by the walk, so "strictly beyond" is the whole test.
+    // legalize tries the box filter first; this is the full predicate.
     PredicateCounters* pc = &counters.predicates;
-    if (a == kGhost) return filter_.orient2d(pts_[q], pts_[b], pts_[p], pc) == Sign::Positive;
-    return filter_.orient2d(pts_[a], pts_[q], pts_[p], pc) == Sign::Positive;
+    if (a == kGhost) return cmbg::orient2d(pts_[q], pts_[b], pts_[p], pc) == Sign::Positive;
+    return cmbg::orient2d(pts_[a], pts_[q], pts_[p], pc) == Sign::Positive;
 }
 
 bool DelaunayKernel::must_flip_exact(VertexIndex a, VertexIndex b, VertexIndex q, VertexIndex p) {
@@ -334,13 +403,16 @@ bool DelaunayKernel::must_flip_exact(VertexIndex a, VertexIndex b, VertexIndex q
     return incircle_tiebreak(pb, pa, pq, pp, gid_[b], gid_[a], gid_[q], gid_[p], pc) == Sign::Positive;
 }
 
-void DelaunayKernel::legalize(VertexIndex p) {
+template <bool kTrack>
+void DelaunayKernel::legalize(VertexIndex p, std::size_t queued) {
     // Every queued halfedge e = a -> b has apex p; its twin f lies in
     // T2 = (b, a, q). Flip iff p is inside T2's circle (for a ghost T2:
     // strictly beyond its hull edge). The common case, a real T2 whose sign
     // the box filter settles, is written out here (the incircle of
     // BoxFilter::incircle(pb, pa, pq, pp)); the hull and the undecided calls
-    // go out of line. Nothing here reallocates the arrays read in place.
+    // go out of line. Nothing here reallocates the arrays read in place;
+    // the queue (stack_, kept at its capacity) is LIFO as before and holds
+    // each halfedge with its next one (known where it is queued).
     //
     //        p                       p
     //      /   \                   / | \ .
@@ -353,52 +425,103 @@ void DelaunayKernel::legalize(VertexIndex p) {
     const Point2* pts = pts_.data();
     VertexIndex* tri = tri_.data();
     HalfedgeIndex* twin = twin_.data();
-    const double err = filter_.incircle_err;
-    while (!stack_.empty()) {
-        const HalfedgeIndex e = stack_.back();
-        stack_.pop_back();
-        const HalfedgeIndex f = twin[e];
-        const HalfedgeIndex e1 = next_halfedge(e), f1 = next_halfedge(f), f2 = prev_halfedge(f);
-        const VertexIndex a = tri[e], b = tri[e1], q = tri[f2];  // and tri[prev_halfedge(e)] == p
-        if (q == kGhost) continue;  // T1 = (a, b, p) is real: p is inside the hull
-        bool flip;
-        if (a == kGhost || b == kGhost) {
-            flip = must_flip_hull(a, b, q, p);
-        } else {
-            const double adx = pts[b].x - pp.x, ady = pts[b].y - pp.y;
-            const double bdx = pts[a].x - pp.x, bdy = pts[a].y - pp.y;
-            const double cdx = pts[q].x - pp.x, cdy = pts[q].y - pp.y;
-            const double alift = adx * adx + ady * ady;
-            const double blift = bdx * bdx + bdy * bdy;
-            const double clift = cdx * cdx + cdy * cdy;
-            const double det = alift * (bdx * cdy - cdx * bdy) + blift * (cdx * ady - adx * cdy) +
-                               clift * (adx * bdy - bdx * ady);
-            if (std::fabs(det) > err) {
-                ++counters.predicates.incircle_calls;
-                flip = det > 0;
-            } else {
-                flip = must_flip_exact(a, b, q, p);
-            }
-        }
-        if (!flip) continue;
-        if (record_removed_) {
-            removed_.push_back(a == kGhost ? kGhost : gid_[a]);
-            removed_.push_back(b == kGhost ? kGhost : gid_[b]);
-        }
+    HalfedgeIndex* vertex_edge = vertex_edge_.data();
+    HalfedgeIndex* queue = stack_.data();
+    std::size_t top = queued, room = stack_.size() / 2;
+    const double err = filter_.incircle_err, orient_err = filter_.orient2d_err;
+    std::uint64_t flips = 0, decided = 0, orient_decided = 0;
+    const bool record = kTrack && record_removed_;
+    // The flip of a-b (the queue has room for two more).
+    const auto flip_edge = [&](HalfedgeIndex e, HalfedgeIndex e1, HalfedgeIndex f, HalfedgeIndex f2, VertexIndex a,
+                               VertexIndex b, VertexIndex q) {
+        const HalfedgeIndex f1 = next_halfedge(f);
         const HalfedgeIndex he1 = twin[e1], hf1 = twin[f1];
         tri[e1] = q;
         tri[f1] = p;
-        link(e, hf1);
-        link(f, he1);
-        link(e1, f1);
-        set_vertex_edge(a, e);
-        set_vertex_edge(b, f);
-        set_vertex_edge(p, f1);
-        set_vertex_edge(q, e1);
-        ++counters.flips;
-        stack_.push_back(e);
-        stack_.push_back(f2);
+        twin[e] = hf1, twin[hf1] = e;
+        twin[f] = he1, twin[he1] = f;
+        twin[e1] = f1, twin[f1] = e1;
+        if (kTrack) {
+            if (a != kGhost) vertex_edge[a] = e;
+            if (b != kGhost) vertex_edge[b] = f;
+            vertex_edge[p] = f1;
+            vertex_edge[q] = e1;
+        }
+        ++flips;
+        queue[2 * top] = e, queue[2 * top + 1] = e1;  // T1' = (a, q, p): e = a -> q, e1 = q -> p
+        queue[2 * top + 2] = f2, queue[2 * top + 3] = f;  // T2' = (b, p, q): f2 = q -> b, f = b -> p
+        top += 2;
+    };
+    // The inner loop makes no calls (so that its values stay in registers):
+    // a test the filters leave undecided, a flip when the queue is full or
+    // the removed edges are listed, leave it for the code after it, which
+    // then resumes with the same queue.
+    enum class Stop { Empty, Undecided, Flip };
+    for (;;) {
+        Stop stop = Stop::Empty;
+        HalfedgeIndex e = 0, e1 = 0, f = 0, f2 = 0;
+        VertexIndex a = 0, b = 0, q = 0;
+        while (top > 0) {
+            --top;
+            e = queue[2 * top], e1 = queue[2 * top + 1];  // e1 == next_halfedge(e)
+            f = twin[e];
+            f2 = prev_halfedge(f);
+            a = tri[e], b = tri[e1], q = tri[f2];  // and tri[prev_halfedge(e)] == p
+            if (q == kGhost) continue;  // T1 = (a, b, p) is real: p is inside the hull
+            bool flip;
+            if (a == kGhost || b == kGhost) {
+                // T2 is a ghost: flip iff p is strictly beyond its hull edge
+                // (see must_flip_hull), orient2d(u, w, p) > 0 through the box
+                // filter (BoxFilter::orient2d's evaluation).
+                const Point2 u = a == kGhost ? pts[q] : pts[a], w = a == kGhost ? pts[b] : pts[q];
+                const double det = (u.x - pp.x) * (w.y - pp.y) - (u.y - pp.y) * (w.x - pp.x);
+                if (!(std::fabs(det) > orient_err)) {
+                    stop = Stop::Undecided;
+                    break;
+                }
+                ++orient_decided;
+                flip = det > 0;
+            } else {
+                const double adx = pts[b].x - pp.x, ady = pts[b].y - pp.y;
+                const double bdx = pts[a].x - pp.x, bdy = pts[a].y - pp.y;
+                const double cdx = pts[q].x - pp.x, cdy = pts[q].y - pp.y;
+                const double alift = adx * adx + ady * ady;
+                const double blift = bdx * bdx + bdy * bdy;
+                const double clift = cdx * cdx + cdy * cdy;
+                const double det = alift * (bdx * cdy - cdx * bdy) + blift * (cdx * ady - adx * cdy) +
+                                   clift * (adx * bdy - bdx * ady);
+                if (!(std::fabs(det) > err)) {
+                    stop = Stop::Undecided;
+                    break;
+                }
+                ++decided;
+                flip = det > 0;
+            }
+            if (!flip) continue;
+            if (record || top + 2 > room) {
+                stop = Stop::Flip;
+                break;
+            }
+            flip_edge(e, e1, f, f2, a, b, q);
+        }
+        if (stop == Stop::Empty) break;
+        if (stop == Stop::Undecided &&
+            !(a == kGhost || b == kGhost ? must_flip_hull(a, b, q, p) : must_flip_exact(a, b, q, p)))
+            continue;
+        if (record) {
+            removed_.push_back(a == kGhost ? kGhost : gid_[a]);
+            removed_.push_back(b == kGhost ? kGhost : gid_[b]);
+        }
+        if (top + 2 > room) {
+            stack_.resize(4 * room);
+            queue = stack_.data();
+            room = stack_.size() / 2;
+        }
+        flip_edge(e, e1, f, f2, a, b, q);
     }
+    counters.flips += flips;
+    counters.predicates.incircle_calls += decided;
+    counters.predicates.orient2d_calls += orient_decided;
 }
 
 HalfedgeIndex DelaunayKernel::find_edge(VertexIndex a, VertexIndex b) const {
@@ -529,31 +652,46 @@ void DelaunayKernel::finish(Triangulation& out) {
     HalfedgeIndex* vertex_edge = out.vertex_edge.data();
     const VertexIndex* gid = gid_.data();
     VertexIndex hull_start = kNone;
-    for (TriangleIndex t = 0; t < nt; ++t) {
-        const HalfedgeIndex f0 = first[t];
-        if (f0 == kNone) continue;
-        for (HalfedgeIndex k = 0; k < 3; ++k) {
-            const HalfedgeIndex e = 3 * t + k, ne = f0 + k;
-            const VertexIndex v = gid[tri[e]];
-            tri[ne] = v;
-            const HalfedgeIndex old = twin[e];
-            const TriangleIndex old_t = triangle_of(old);
-            const HalfedgeIndex across = first[old_t];
-            const HalfedgeIndex tw = across == kNone ? kNone : across + (old - 3 * old_t);
-            twin[ne] = tw;
-            if (tw == kNone) {
-                vertex_edge[v] = ne;
-                hull_start = std::min(hull_start, v);
-            } else if (vertex_edge[v] == kNone) {
-                vertex_edge[v] = ne;
-            }
+    std::size_t hull_edges = 0;
+    const HalfedgeIndex* first_of = first.data();
+    const auto moved = [first_of](HalfedgeIndex old) {  // old's index once compacted, kNone for a ghost's
+        const TriangleIndex old_t = triangle_of(old);
+        const HalfedgeIndex across = first_of[old_t];
+        return across == kNone ? kNone : across + (old - 3 * old_t);
+    };
+    const auto leave = [&](VertexIndex v, HalfedgeIndex ne, HalfedgeIndex tw) {
+        if (tw == kNone) {
+            vertex_edge[v] = ne;
+            hull_start = std::min(hull_start, v);
+            ++hull_edges;
+        } else if (vertex_edge[v] == kNone) {
+            vertex_edge[v] = ne;
         }
+    };
+    for (TriangleIndex t = 0; t < nt; ++t) {
+        const HalfedgeIndex f0 = first_of[t];
+        if (f0 == kNone) continue;
+        // The three halfedges written out; all read before any is written
+        // (f0 <= 3t, so the writes land on this triangle or earlier ones).
+        const HalfedgeIndex e0 = 3 * t;
+        const VertexIndex v0 = gid[tri[e0]], v1 = gid[tri[e0 + 1]], v2 = gid[tri[e0 + 2]];
+        const HalfedgeIndex w0 = moved(twin[e0]), w1 = moved(twin[e0 + 1]), w2 = moved(twin[e0 + 2]);
+        tri[f0] = v0;
+        tri[f0 + 1] = v1;
+        tri[f0 + 2] = v2;
+        twin[f0] = w0;
+        twin[f0 + 1] = w1;
+        twin[f0 + 2] = w2;
+        leave(v0, f0, w0);
+        leave(v1, f0 + 1, w1);
+        leave(v2, f0 + 2, w2);
     }
     tri_.resize(3 * static_cast<std::size_t>(count));
     twin_.resize(3 * static_cast<std::size_t>(count));
     out.triangles = std::move(tri_);
     out.halfedges = std::move(twin_);
     out.hull.clear();
+    out.hull.reserve(hull_edges);
     if (hull_start != kNone) {
         VertexIndex v = hull_start;
         do {
