@@ -34,13 +34,15 @@ struct CellBox {
 /// Coordinate `axis` of p (0 = x, 1 = y, 2 = z).
 inline double coord(const Point3& p, int axis) { return axis == 0 ? p.x : (axis == 1 ? p.y : p.z); }
 
-/// The box of triangle t (whose indices are valid).
+/// The box of triangle t (whose indices are valid). Pairwise std::min and
+/// std::max fold left as std::min({...}) does (the same values, NaNs
+/// included) and are small enough to be inlined at every call.
 inline Box3 box_of(const TriangleMesh& mesh, std::uint32_t t) {
     const Point3& p = mesh.vertices[mesh.triangles[t][0]];
     const Point3& q = mesh.vertices[mesh.triangles[t][1]];
     const Point3& r = mesh.vertices[mesh.triangles[t][2]];
-    return {{std::min({p.x, q.x, r.x}), std::min({p.y, q.y, r.y}), std::min({p.z, q.z, r.z})},
-            {std::max({p.x, q.x, r.x}), std::max({p.y, q.y, r.y}), std::max({p.z, q.z, r.z})}};
+    return {{std::min(std::min(p.x, q.x), r.x), std::min(std::min(p.y, q.y), r.y), std::min(std::min(p.z, q.z), r.z)},
+            {std::max(std::max(p.x, q.x), r.x), std::max(std::max(p.y, q.y), r.y), std::max(std::max(p.z, q.z), r.z)}};
 }
 
 /// Maps coordinates to grid cells (monotone in each coordinate).
