@@ -128,26 +128,47 @@ EdgeGroups group_edges(const TriangleMesh& mesh, const std::vector<std::uint8_t>
         }
     }
     // Each bucket by (upper endpoint, halfedge), as keys upper << 32 | h
-    // (upper read once per halfedge); a byte marks each edge's first halfedge.
+    // (upper read once per halfedge); a byte marks each edge's first
+    // halfedge, and each range of vertices counts its edges, so the edge
+    // starts are written by the same ranges at offsets from those counts
+    // into an array of the exact size (grown by push_back, its copies were
+    // the check's fresh pages: 4 800 page faults of syn1's 1-thread check).
     std::vector<std::uint8_t> first(g.halfedges.size(), 0);
-    run_ranges(nv, threads, [&](std::size_t lo, std::size_t hi) {
+    const std::size_t parts = std::max<std::size_t>(1, std::min<std::size_t>(threads, nv));
+    std::vector<std::uint32_t> at(parts + 1, 0);
+    run_ranges(parts, static_cast<unsigned>(parts), [&](std::size_t plo, std::size_t phi) {
         std::vector<std::uint64_t> keys;
-        for (std::size_t v = lo; v < hi; ++v) {
-            const std::uint32_t b = bucket[v], e = bucket[v + 1];
-            keys.clear();
-            for (std::uint32_t k = b; k < e; ++k)
-                keys.push_back(std::uint64_t{upper(mesh, g.halfedges[k])} << 32 | g.halfedges[k]);
-            sort_small(keys);
-            for (std::uint32_t k = b; k < e; ++k) {
-                const std::uint64_t key = keys[k - b];
-                g.halfedges[k] = static_cast<std::uint32_t>(key);
-                first[k] = k == b || (key >> 32) != (keys[k - b - 1] >> 32);
+        for (std::size_t p = plo; p < phi; ++p) {
+            const std::size_t v_lo = nv * p / parts, v_hi = nv * (p + 1) / parts;
+            for (std::size_t v = v_lo; v < v_hi; ++v) {
+                const std::uint32_t b = bucket[v], e = bucket[v + 1];
+                keys.clear();
+                for (std::uint32_t k = b; k < e; ++k)
+                    keys.push_back(std::uint64_t{upper(mesh, g.halfedges[k])} << 32 | g.halfedges[k]);
+                sort_small(keys);
+                for (std::uint32_t k = b; k < e; ++k) {
+                    const std::uint64_t key = keys[k - b];
+                    g.halfedges[k] = static_cast<std::uint32_t>(key);
+                    first[k] = k == b || (key >> 32) != (keys[k - b - 1] >> 32);
+                }
             }
+            at[p + 1] = static_cast<std::uint32_t>(
+                std::count(first.begin() + bucket[v_lo], first.begin() + bucket[v_hi], std::uint8_t{1}));
         }
     });
-    for (std::uint32_t k = 0; k < first.size(); ++k)
-        if (first[k]) g.begin.push_back(k);
-    if (!g.halfedges.empty()) g.begin.push_back(static_cast<std::uint32_t>(g.halfedges.size()));
+    for (std::size_t p = 0; p < parts; ++p) at[p + 1] += at[p];
+    if (g.halfedges.empty()) return g;
+    g.begin.resize(std::size_t{at[parts]} + 1);
+    run_ranges(parts, static_cast<unsigned>(parts), [&](std::size_t plo, std::size_t phi) {
+        for (std::size_t p = plo; p < phi; ++p) {
+            std::uint32_t* out = g.begin.data() + at[p];
+            const std::uint8_t* is_first = first.data();
+            const std::uint32_t k_hi = bucket[nv * (p + 1) / parts];
+            for (std::uint32_t k = bucket[nv * p / parts]; k < k_hi; ++k)
+                if (is_first[k]) *out++ = k;
+        }
+    });
+    g.begin.back() = static_cast<std::uint32_t>(g.halfedges.size());
     return g;
 }
 
