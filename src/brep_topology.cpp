@@ -28,6 +28,7 @@
 // (TopologyDefects): the complete defect lists, the candidates' stars with
 // their components, and per component its edge-only flags.
 #include <algorithm>
+#include <numeric>
 
 #include "brep_check_internal.hpp"
 #include "brep_internal.hpp"
@@ -103,20 +104,22 @@ std::vector<std::uint8_t> face_flags(const TriangleMesh& mesh, unsigned threads)
 struct EdgeGroups {
     std::vector<std::uint32_t> begin;      ///< per edge + 1
     std::vector<std::uint32_t> halfedges;  ///< grouped, ascending within an edge
+    std::vector<std::uint32_t> bucket;     ///< per vertex + 1: its first halfedge as lower endpoint
     std::uint32_t count() const { return begin.empty() ? 0 : static_cast<std::uint32_t>(begin.size() - 1); }
 };
 
 EdgeGroups group_edges(const TriangleMesh& mesh, const std::vector<std::uint8_t>& flags, unsigned threads) {
     const std::uint32_t nv = static_cast<std::uint32_t>(mesh.vertices.size());
     const std::uint32_t nf = static_cast<std::uint32_t>(mesh.triangles.size());
-    std::vector<std::uint32_t> bucket(std::size_t{nv} + 1, 0);
+    EdgeGroups g;
+    std::vector<std::uint32_t>& bucket = g.bucket;
+    bucket.assign(std::size_t{nv} + 1, 0);
     for (std::uint32_t f = 0; f < nf; ++f) {
         if (!(flags[f] & kUsable)) continue;
         const Tri& t = mesh.triangles[f];
         for (std::uint32_t i = 0; i < 3; ++i) ++bucket[std::min(t[i], t[i == 2 ? 0 : i + 1]) + 1];
     }
     for (std::size_t v = 0; v < nv; ++v) bucket[v + 1] += bucket[v];
-    EdgeGroups g;
     g.halfedges.resize(bucket[nv]);
     {
         std::vector<std::uint32_t> fill(bucket.begin(), bucket.end() - 1);
@@ -223,6 +226,29 @@ std::uint32_t count_coincident(const TriangleMesh& mesh, unsigned threads) {
     return c;
 }
 
+/// The faces joined through edges: UnionFind (brep_internal.hpp: path
+/// halving, the smaller index the root, so a parent is never above its
+/// child) on an array that then becomes the faces' component numbers in
+/// place, instead of a second array of F words beside it.
+struct FaceSets {
+    std::vector<std::uint32_t> parent;
+
+    explicit FaceSets(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), std::uint32_t{0}); }
+    std::uint32_t find(std::uint32_t x) {
+        while (parent[x] != x) {
+            parent[x] = parent[parent[x]];
+            x = parent[x];
+        }
+        return x;
+    }
+    void unite(std::uint32_t a, std::uint32_t b) {
+        a = find(a);
+        b = find(b);
+        if (a == b) return;
+        if (a < b) parent[b] = a; else parent[a] = b;
+    }
+};
+
 /// Stars of at most this many corners are joined pair by pair (O(d^2),
 /// cheaper than sorting for the few corners of a typical vertex).
 constexpr std::uint32_t kSmallStar = 12;
@@ -285,16 +311,19 @@ bool is_pinched(const TriangleMesh& mesh, const std::uint32_t* star, std::uint32
 /// flags; the boundary loops; every non-manifold edge into *defects when
 /// given. Returns each face's component (kNone for an unusable face). The
 /// edge arrays and union-finds live only here, so they are freed before the
-/// corners are grouped by vertex.
+/// corners are grouped by vertex, except the halfedges' two arrays: handed
+/// over as `spare_begin` and `spare` for the corners' grouping by vertex
+/// (the same sizes: a vertex's slots, and one per corner of a usable face),
+/// so those reuse the pages already touched instead of fresh ones.
 std::vector<std::uint32_t> edge_pass(const TriangleMesh& mesh, const std::vector<std::uint8_t>& flags,
-                                     unsigned threads, MeshReport& rep, TopologyDefects* defects) {
+                                     unsigned threads, MeshReport& rep, TopologyDefects* defects,
+                                     std::vector<std::uint32_t>& spare_begin, std::vector<std::uint32_t>& spare) {
     const std::uint32_t nv = static_cast<std::uint32_t>(mesh.vertices.size());
     const std::uint32_t nf = static_cast<std::uint32_t>(mesh.triangles.size());
-    std::vector<std::uint32_t> comp_of_face(nf, kNone);
-    const EdgeGroups eg = group_edges(mesh, flags, threads);
+    EdgeGroups eg = group_edges(mesh, flags, threads);
     const std::uint32_t ne = eg.count();
     rep.edges = ne;
-    UnionFind faces(nf);
+    FaceSets faces(nf);
     std::vector<std::uint8_t> edge_flags(ne, 0);
     {
         ParityUnionFind flips(nf);  // orientability: which faces must flip to agree
@@ -333,18 +362,27 @@ std::vector<std::uint32_t> edge_pass(const TriangleMesh& mesh, const std::vector
         }
     }
 
-    // Components, ordered by their smallest face (a root is its smallest face).
+    // Components, ordered by their smallest face (a root is its smallest
+    // face), numbered in the union-find's array: in ascending order every
+    // face's parent is already done, so one step points it at its root;
+    // then a root takes the next number and a face its root's.
+    std::vector<std::uint32_t> comp_of_face = std::move(faces.parent);
+    for (std::uint32_t f = 0; f < nf; ++f) comp_of_face[f] = comp_of_face[comp_of_face[f]];
     for (std::uint32_t f = 0; f < nf; ++f) {
-        if (!(flags[f] & kUsable)) continue;
-        const std::uint32_t root = faces.find(f);
-        if (comp_of_face[root] == kNone) {
-            comp_of_face[root] = static_cast<std::uint32_t>(rep.components.size());
-            ComponentInfo c;
-            c.first_face = f;
-            c.closed = c.manifold = c.oriented = c.orientable = true;
-            rep.components.push_back(c);
+        if (!(flags[f] & kUsable)) {
+            comp_of_face[f] = kNone;
+            continue;
         }
-        comp_of_face[f] = comp_of_face[root];
+        const std::uint32_t root = comp_of_face[f];
+        if (root != f) {
+            comp_of_face[f] = comp_of_face[root];
+            continue;
+        }
+        comp_of_face[f] = static_cast<std::uint32_t>(rep.components.size());
+        ComponentInfo c;
+        c.first_face = f;
+        c.closed = c.manifold = c.oriented = c.orientable = true;
+        rep.components.push_back(c);
     }
     for (std::uint32_t e = 0; e < ne; ++e) {
         ComponentInfo& c = rep.components[comp_of_face[eg.halfedges[eg.begin[e]] / 3]];
@@ -371,6 +409,8 @@ std::vector<std::uint32_t> edge_pass(const TriangleMesh& mesh, const std::vector
         }
         ++rep.boundary_loops[loop_of_root[root]];
     }
+    spare_begin = std::move(eg.bucket);
+    spare = std::move(eg.halfedges);
     return comp_of_face;
 }
 
@@ -433,7 +473,8 @@ MeshReport check_topology(const TriangleMesh& mesh, unsigned threads, TopologyDe
         rep.unused_vertices = static_cast<std::uint32_t>(std::count(used.begin(), used.end(), 0));
     }
 
-    const std::vector<std::uint32_t> comp_of_face = edge_pass(mesh, flags, threads, rep, defects);
+    std::vector<std::uint32_t> star_begin, star;  // the edge pass's arrays, reused
+    const std::vector<std::uint32_t> comp_of_face = edge_pass(mesh, flags, threads, rep, defects, star_begin, star);
     if (defects) {  // the components' edge flags, before the vertices count
         defects->edge_manifold.clear();
         defects->parity_consistent.clear();
@@ -457,7 +498,6 @@ MeshReport check_topology(const TriangleMesh& mesh, unsigned threads, TopologyDe
     }
 
     // Pinched vertices: more than one fan among a vertex's corners.
-    std::vector<std::uint32_t> star_begin, star;
     corners_by_vertex(mesh, flags, star_begin, star);
     std::vector<std::uint8_t> vertex_pinched(nv, 0);
     {
