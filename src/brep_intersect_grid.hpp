@@ -34,15 +34,31 @@ struct CellBox {
 /// Coordinate `axis` of p (0 = x, 1 = y, 2 = z).
 inline double coord(const Point3& p, int axis) { return axis == 0 ? p.x : (axis == 1 ? p.y : p.z); }
 
-/// The box of triangle t (whose indices are valid). Pairwise std::min and
-/// std::max fold left as std::min({...}) does (the same values, NaNs
-/// included) and are small enough to be inlined at every call.
+/// The box of triangle t (whose indices are valid). The lowest and highest
+/// of three as std::min({...}) and std::max({...}) take them (the first
+/// strictly smaller or larger value wins, NaNs included), on values: GCC
+/// inlines it at every call and keeps it in registers (the initializer-list
+/// form was not inlined everywhere; pairwise std::min on references was
+/// inlined but made the plan's passes 25 % slower on syn1, with fewer
+/// instructions).
 inline Box3 box_of(const TriangleMesh& mesh, std::uint32_t t) {
     const Point3& p = mesh.vertices[mesh.triangles[t][0]];
     const Point3& q = mesh.vertices[mesh.triangles[t][1]];
     const Point3& r = mesh.vertices[mesh.triangles[t][2]];
-    return {{std::min(std::min(p.x, q.x), r.x), std::min(std::min(p.y, q.y), r.y), std::min(std::min(p.z, q.z), r.z)},
-            {std::max(std::max(p.x, q.x), r.x), std::max(std::max(p.y, q.y), r.y), std::max(std::max(p.z, q.z), r.z)}};
+    auto lo = [](double a, double b, double c) {
+        double m = a;
+        if (b < m) m = b;
+        if (c < m) m = c;
+        return m;
+    };
+    auto hi = [](double a, double b, double c) {
+        double m = a;
+        if (m < b) m = b;
+        if (m < c) m = c;
+        return m;
+    };
+    return {{lo(p.x, q.x, r.x), lo(p.y, q.y, r.y), lo(p.z, q.z, r.z)},
+            {hi(p.x, q.x, r.x), hi(p.y, q.y, r.y), hi(p.z, q.z, r.z)}};
 }
 
 /// Maps coordinates to grid cells (monotone in each coordinate).
