@@ -9,7 +9,11 @@
 //     build_halfedges), by a counting sort on the lower endpoint and small
 //     sorts of each bucket by the upper one (as 64-bit keys upper << 32 |
 //     halfedge, so each upper endpoint is read once);
-//   - the corners (= outgoing halfedges) of usable faces grouped by vertex.
+//   - the corners (= outgoing halfedges) of usable faces grouped by vertex,
+//     in the edge grouping's two arrays once the edges are done (the same
+//     sizes), and the faces' components in their union-find's array: no
+//     fresh pages for them (page faults cost 10-20 us each on the project's
+//     VMs and do not overlap across threads).
 // Fans are found per vertex: two corners at v are in one fan when their
 // faces share an edge at v, i.e. a neighbour w (a face with distinct
 // vertices has the edge {v, w} when it has both), so a small union-find
