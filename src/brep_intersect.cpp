@@ -8,7 +8,8 @@
 // triangle takes part in every band its cells reach, with entries only for
 // the band's layers, so a pair is still tested in exactly one cell. Only
 // the band's boxes, cells and entries are held (the buffers are reserved
-// once for the largest band), plus the band lists: memory follows the band,
+// once for the largest band, per thread when threads take whole bands),
+// plus the band lists: memory follows the band,
 // not the mesh, unless one layer holds most of it.
 //
 // Keys number the band's cells (a * nb + b) * L + (k - k0) (a, b the other
@@ -21,7 +22,13 @@
 // is the maximum of their low cells (the cell map is monotone): no cell
 // computation per pair.
 //
-// Threads (detail::find_self_intersections): in a band, the box and entry
+// Threads (detail::find_self_intersections): with at least kBandsPerThread
+// bands per thread (about 5 * 10^5 triangles and up at 2 threads: syn1's
+// mesh has 34 bands, syn0's and the femur's 2-3), each thread takes the
+// next untested band whole, with its own buffers (at 2 threads syn1's
+// buffers peak at 43 MB instead of 26 MB), and writes the band's own
+// report; nothing waits until the last band. Fewer bands are
+// tested one after another on all threads: in a band, the box and entry
 // fill, the radix passes (per-range histograms and scatters to offsets from
 // one prefix sum) and the pair tests run on disjoint index sets, each
 // writing only its own slots; the cell runs are cut at run boundaries into
@@ -40,6 +47,7 @@
 // plane minors for a filtered orient3d against each triangle's plane, x keys
 // for the shared-corner test).
 #include <algorithm>
+#include <atomic>
 #include <cassert>
 #include <cmath>
 
@@ -66,6 +74,9 @@ constexpr std::size_t kRadixBuckets = std::size_t{1} << kRadixBits;
 /// busy core to fall behind without stalling the others).
 constexpr std::size_t kMinEntriesPerBlock = 2048;
 constexpr std::size_t kBlocksPerThread = 16;
+/// Bands per thread at least for the threads to take whole bands (fewer
+/// would leave a thread idle for much of the last band).
+constexpr std::size_t kBandsPerThread = 4;
 
 /// Keeps the kReportListed smallest pairs of a growing buffer.
 void trim_pairs(std::vector<std::pair<std::uint32_t, std::uint32_t>>& pairs) {
@@ -312,20 +323,42 @@ void test_band(const TriangleMesh& mesh, const Grid& grid, const Band& band, con
 }
 
 /// Tests every band with entries of kind Codec, counting into rep; returns
-/// the bytes of the band buffers.
+/// the bytes of the band buffers. With kBandsPerThread bands per thread or
+/// more, each thread takes whole bands (the next untested one when it is
+/// free) with its own buffers and one thread per band: no waits inside a
+/// band, which with two threads beside the topology check (three threads
+/// on two cores) would each wait for a thread the scheduler put aside.
+/// Fewer bands are tested one after another on all threads. Each band
+/// counts into its own report, merged in band order: the same report
+/// either way.
 template <class Codec>
 std::size_t test_bands(const TriangleMesh& mesh, const Grid& grid, const std::vector<Band>& bands,
                        const Codec& codec, unsigned threads, SelfIntersectionReport& rep) {
-    BandBuffers<Codec> buf;
     std::size_t nt = 0, ne = 0;
     for (const Band& band : bands) {
         nt = std::max(nt, band.nt);
         ne = std::max(ne, band.ne);
     }
-    buf.reserve(nt, ne);
-    for (const Band& band : bands)
-        if (band.nt >= 2) test_band(mesh, grid, band, codec, threads, buf, rep);
-    return buf.bytes();
+    const std::size_t nb = bands.size();
+    const bool whole = threads > 1 && nb >= kBandsPerThread * threads;
+    const std::size_t workers = whole ? threads : 1;
+    std::vector<BandBuffers<Codec>> buf(workers);
+    std::vector<SelfIntersectionReport> part(whole ? nb : 0);
+    std::atomic<std::size_t> next{0};
+    run_ranges(workers, static_cast<unsigned>(workers), [&](std::size_t lo, std::size_t hi) {
+        for (std::size_t w = lo; w < hi; ++w) {  // one worker per range, its buffers filled in its thread
+            buf[w].reserve(nt, ne);
+            for (std::size_t b; (b = next.fetch_add(1)) < nb;) {
+                if (bands[b].nt < 2) continue;
+                test_band(mesh, grid, bands[b], codec, whole ? 1 : threads, buf[w], whole ? part[b] : rep);
+                if (whole) trim_pairs(part[b].first_pairs);
+            }
+        }
+    });
+    for (const SelfIntersectionReport& p : part) merge_report(rep, p);
+    std::size_t bytes = 0;
+    for (const BandBuffers<Codec>& b : buf) bytes += b.bytes();
+    return bytes;
 }
 
 }  // namespace
