@@ -9,7 +9,11 @@
 //     build_halfedges), by a counting sort on the lower endpoint and small
 //     sorts of each bucket by the upper one (as 64-bit keys upper << 32 |
 //     halfedge, so each upper endpoint is read once);
-//   - the corners (= outgoing halfedges) of usable faces grouped by vertex.
+//   - the corners (= outgoing halfedges) of usable faces grouped by vertex,
+//     in the edge grouping's two arrays once the edges are done (the same
+//     sizes), and the faces' components in their union-find's array: no
+//     fresh pages for them (page faults cost 10-20 us each on the project's
+//     VMs and do not overlap across threads).
 // Fans are found per vertex: two corners at v are in one fan when their
 // faces share an edge at v, i.e. a neighbour w (a face with distinct
 // vertices has the edge {v, w} when it has both), so a small union-find
@@ -28,6 +32,7 @@
 // (TopologyDefects): the complete defect lists, the candidates' stars with
 // their components, and per component its edge-only flags.
 #include <algorithm>
+#include <numeric>
 
 #include "brep_check_internal.hpp"
 #include "brep_internal.hpp"
@@ -103,20 +108,22 @@ std::vector<std::uint8_t> face_flags(const TriangleMesh& mesh, unsigned threads)
 struct EdgeGroups {
     std::vector<std::uint32_t> begin;      ///< per edge + 1
     std::vector<std::uint32_t> halfedges;  ///< grouped, ascending within an edge
+    std::vector<std::uint32_t> bucket;     ///< per vertex + 1: its first halfedge as lower endpoint
     std::uint32_t count() const { return begin.empty() ? 0 : static_cast<std::uint32_t>(begin.size() - 1); }
 };
 
 EdgeGroups group_edges(const TriangleMesh& mesh, const std::vector<std::uint8_t>& flags, unsigned threads) {
     const std::uint32_t nv = static_cast<std::uint32_t>(mesh.vertices.size());
     const std::uint32_t nf = static_cast<std::uint32_t>(mesh.triangles.size());
-    std::vector<std::uint32_t> bucket(std::size_t{nv} + 1, 0);
+    EdgeGroups g;
+    std::vector<std::uint32_t>& bucket = g.bucket;
+    bucket.assign(std::size_t{nv} + 1, 0);
     for (std::uint32_t f = 0; f < nf; ++f) {
         if (!(flags[f] & kUsable)) continue;
         const Tri& t = mesh.triangles[f];
         for (std::uint32_t i = 0; i < 3; ++i) ++bucket[std::min(t[i], t[i == 2 ? 0 : i + 1]) + 1];
     }
     for (std::size_t v = 0; v < nv; ++v) bucket[v + 1] += bucket[v];
-    EdgeGroups g;
     g.halfedges.resize(bucket[nv]);
     {
         std::vector<std::uint32_t> fill(bucket.begin(), bucket.end() - 1);
@@ -128,26 +135,47 @@ EdgeGroups group_edges(const TriangleMesh& mesh, const std::vector<std::uint8_t>
         }
     }
     // Each bucket by (upper endpoint, halfedge), as keys upper << 32 | h
-    // (upper read once per halfedge); a byte marks each edge's first halfedge.
+    // (upper read once per halfedge); a byte marks each edge's first
+    // halfedge, and each range of vertices counts its edges, so the edge
+    // starts are written by the same ranges at offsets from those counts
+    // into an array of the exact size (grown by push_back, its copies were
+    // the check's fresh pages: 4 800 page faults of syn1's 1-thread check).
     std::vector<std::uint8_t> first(g.halfedges.size(), 0);
-    run_ranges(nv, threads, [&](std::size_t lo, std::size_t hi) {
+    const std::size_t parts = std::max<std::size_t>(1, std::min<std::size_t>(threads, nv));
+    std::vector<std::uint32_t> at(parts + 1, 0);
+    run_ranges(parts, static_cast<unsigned>(parts), [&](std::size_t plo, std::size_t phi) {
         std::vector<std::uint64_t> keys;
-        for (std::size_t v = lo; v < hi; ++v) {
-            const std::uint32_t b = bucket[v], e = bucket[v + 1];
-            keys.clear();
-            for (std::uint32_t k = b; k < e; ++k)
-                keys.push_back(std::uint64_t{upper(mesh, g.halfedges[k])} << 32 | g.halfedges[k]);
-            sort_small(keys);
-            for (std::uint32_t k = b; k < e; ++k) {
-                const std::uint64_t key = keys[k - b];
-                g.halfedges[k] = static_cast<std::uint32_t>(key);
-                first[k] = k == b || (key >> 32) != (keys[k - b - 1] >> 32);
+        for (std::size_t p = plo; p < phi; ++p) {
+            const std::size_t v_lo = nv * p / parts, v_hi = nv * (p + 1) / parts;
+            for (std::size_t v = v_lo; v < v_hi; ++v) {
+                const std::uint32_t b = bucket[v], e = bucket[v + 1];
+                keys.clear();
+                for (std::uint32_t k = b; k < e; ++k)
+                    keys.push_back(std::uint64_t{upper(mesh, g.halfedges[k])} << 32 | g.halfedges[k]);
+                sort_small(keys);
+                for (std::uint32_t k = b; k < e; ++k) {
+                    const std::uint64_t key = keys[k - b];
+                    g.halfedges[k] = static_cast<std::uint32_t>(key);
+                    first[k] = k == b || (key >> 32) != (keys[k - b - 1] >> 32);
+                }
             }
+            at[p + 1] = static_cast<std::uint32_t>(
+                std::count(first.begin() + bucket[v_lo], first.begin() + bucket[v_hi], std::uint8_t{1}));
         }
     });
-    for (std::uint32_t k = 0; k < first.size(); ++k)
-        if (first[k]) g.begin.push_back(k);
-    if (!g.halfedges.empty()) g.begin.push_back(static_cast<std::uint32_t>(g.halfedges.size()));
+    for (std::size_t p = 0; p < parts; ++p) at[p + 1] += at[p];
+    if (g.halfedges.empty()) return g;
+    g.begin.resize(std::size_t{at[parts]} + 1);
+    run_ranges(parts, static_cast<unsigned>(parts), [&](std::size_t plo, std::size_t phi) {
+        for (std::size_t p = plo; p < phi; ++p) {
+            std::uint32_t* out = g.begin.data() + at[p];
+            const std::uint8_t* is_first = first.data();
+            const std::uint32_t k_hi = bucket[nv * (p + 1) / parts];
+            for (std::uint32_t k = bucket[nv * p / parts]; k < k_hi; ++k)
+                if (is_first[k]) *out++ = k;
+        }
+    });
+    g.begin.back() = static_cast<std::uint32_t>(g.halfedges.size());
     return g;
 }
 
@@ -201,6 +229,29 @@ std::uint32_t count_coincident(const TriangleMesh& mesh, unsigned threads) {
         if (keys[i] == keys[i - 1]) ++c;
     return c;
 }
+
+/// The faces joined through edges: UnionFind (brep_internal.hpp: path
+/// halving, the smaller index the root, so a parent is never above its
+/// child) on an array that then becomes the faces' component numbers in
+/// place, instead of a second array of F words beside it.
+struct FaceSets {
+    std::vector<std::uint32_t> parent;
+
+    explicit FaceSets(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), std::uint32_t{0}); }
+    std::uint32_t find(std::uint32_t x) {
+        while (parent[x] != x) {
+            parent[x] = parent[parent[x]];
+            x = parent[x];
+        }
+        return x;
+    }
+    void unite(std::uint32_t a, std::uint32_t b) {
+        a = find(a);
+        b = find(b);
+        if (a == b) return;
+        if (a < b) parent[b] = a; else parent[a] = b;
+    }
+};
 
 /// Stars of at most this many corners are joined pair by pair (O(d^2),
 /// cheaper than sorting for the few corners of a typical vertex).
@@ -264,16 +315,19 @@ bool is_pinched(const TriangleMesh& mesh, const std::uint32_t* star, std::uint32
 /// flags; the boundary loops; every non-manifold edge into *defects when
 /// given. Returns each face's component (kNone for an unusable face). The
 /// edge arrays and union-finds live only here, so they are freed before the
-/// corners are grouped by vertex.
+/// corners are grouped by vertex, except the halfedges' two arrays: handed
+/// over as `spare_begin` and `spare` for the corners' grouping by vertex
+/// (the same sizes: a vertex's slots, and one per corner of a usable face),
+/// so those reuse the pages already touched instead of fresh ones.
 std::vector<std::uint32_t> edge_pass(const TriangleMesh& mesh, const std::vector<std::uint8_t>& flags,
-                                     unsigned threads, MeshReport& rep, TopologyDefects* defects) {
+                                     unsigned threads, MeshReport& rep, TopologyDefects* defects,
+                                     std::vector<std::uint32_t>& spare_begin, std::vector<std::uint32_t>& spare) {
     const std::uint32_t nv = static_cast<std::uint32_t>(mesh.vertices.size());
     const std::uint32_t nf = static_cast<std::uint32_t>(mesh.triangles.size());
-    std::vector<std::uint32_t> comp_of_face(nf, kNone);
-    const EdgeGroups eg = group_edges(mesh, flags, threads);
+    EdgeGroups eg = group_edges(mesh, flags, threads);
     const std::uint32_t ne = eg.count();
     rep.edges = ne;
-    UnionFind faces(nf);
+    FaceSets faces(nf);
     std::vector<std::uint8_t> edge_flags(ne, 0);
     {
         ParityUnionFind flips(nf);  // orientability: which faces must flip to agree
@@ -312,18 +366,27 @@ std::vector<std::uint32_t> edge_pass(const TriangleMesh& mesh, const std::vector
         }
     }
 
-    // Components, ordered by their smallest face (a root is its smallest face).
+    // Components, ordered by their smallest face (a root is its smallest
+    // face), numbered in the union-find's array: in ascending order every
+    // face's parent is already done, so one step points it at its root;
+    // then a root takes the next number and a face its root's.
+    std::vector<std::uint32_t> comp_of_face = std::move(faces.parent);
+    for (std::uint32_t f = 0; f < nf; ++f) comp_of_face[f] = comp_of_face[comp_of_face[f]];
     for (std::uint32_t f = 0; f < nf; ++f) {
-        if (!(flags[f] & kUsable)) continue;
-        const std::uint32_t root = faces.find(f);
-        if (comp_of_face[root] == kNone) {
-            comp_of_face[root] = static_cast<std::uint32_t>(rep.components.size());
-            ComponentInfo c;
-            c.first_face = f;
-            c.closed = c.manifold = c.oriented = c.orientable = true;
-            rep.components.push_back(c);
+        if (!(flags[f] & kUsable)) {
+            comp_of_face[f] = kNone;
+            continue;
         }
-        comp_of_face[f] = comp_of_face[root];
+        const std::uint32_t root = comp_of_face[f];
+        if (root != f) {
+            comp_of_face[f] = comp_of_face[root];
+            continue;
+        }
+        comp_of_face[f] = static_cast<std::uint32_t>(rep.components.size());
+        ComponentInfo c;
+        c.first_face = f;
+        c.closed = c.manifold = c.oriented = c.orientable = true;
+        rep.components.push_back(c);
     }
     for (std::uint32_t e = 0; e < ne; ++e) {
         ComponentInfo& c = rep.components[comp_of_face[eg.halfedges[eg.begin[e]] / 3]];
@@ -350,6 +413,8 @@ std::vector<std::uint32_t> edge_pass(const TriangleMesh& mesh, const std::vector
         }
         ++rep.boundary_loops[loop_of_root[root]];
     }
+    spare_begin = std::move(eg.bucket);
+    spare = std::move(eg.halfedges);
     return comp_of_face;
 }
 
@@ -412,7 +477,8 @@ MeshReport check_topology(const TriangleMesh& mesh, unsigned threads, TopologyDe
         rep.unused_vertices = static_cast<std::uint32_t>(std::count(used.begin(), used.end(), 0));
     }
 
-    const std::vector<std::uint32_t> comp_of_face = edge_pass(mesh, flags, threads, rep, defects);
+    std::vector<std::uint32_t> star_begin, star;  // the edge pass's arrays, reused
+    const std::vector<std::uint32_t> comp_of_face = edge_pass(mesh, flags, threads, rep, defects, star_begin, star);
     if (defects) {  // the components' edge flags, before the vertices count
         defects->edge_manifold.clear();
         defects->parity_consistent.clear();
@@ -436,7 +502,6 @@ MeshReport check_topology(const TriangleMesh& mesh, unsigned threads, TopologyDe
     }
 
     // Pinched vertices: more than one fan among a vertex's corners.
-    std::vector<std::uint32_t> star_begin, star;
     corners_by_vertex(mesh, flags, star_begin, star);
     std::vector<std::uint8_t> vertex_pinched(nv, 0);
     {
