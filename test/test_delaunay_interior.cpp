@@ -8,6 +8,7 @@
 #include "cmbg/delaunay.hpp"
 #include "cmbg/forest.hpp"
 #include "test_shapes.hpp"
+#include "test_triangle_set.hpp"
 
 using namespace cmbg;
 
@@ -27,18 +28,7 @@ PolygonWithHoles region_of(const Slice& s, std::uint32_t c) {
     return polygon_with_holes(s, f, c);
 }
 
-/// The triangles of dt as vertex triples rotated to start at the smallest
-/// id (orientation kept), sorted: equal for equal triangulations.
-std::vector<std::array<VertexIndex, 3>> triangle_set(const Triangulation& dt) {
-    std::vector<std::array<VertexIndex, 3>> out;
-    for (TriangleIndex t = 0; t < dt.triangle_count(); ++t) {
-        std::array<VertexIndex, 3> v{dt.triangles[3 * t], dt.triangles[3 * t + 1], dt.triangles[3 * t + 2]};
-        std::rotate(v.begin(), std::min_element(v.begin(), v.end()), v.end());
-        out.push_back(v);
-    }
-    std::sort(out.begin(), out.end());
-    return out;
-}
+using testtri::triangle_set;
 
 }  // namespace
 

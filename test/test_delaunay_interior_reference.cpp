@@ -17,21 +17,13 @@
 #include "oracle/delaunay_interior_reference.hpp"
 #include "test_rng.hpp"
 #include "test_shapes.hpp"
+#include "test_triangle_set.hpp"
 
 using namespace cmbg;
 
 namespace {
 
-std::vector<std::array<VertexIndex, 3>> triangle_set(const Triangulation& dt) {
-    std::vector<std::array<VertexIndex, 3>> out;
-    for (TriangleIndex t = 0; t < dt.triangle_count(); ++t) {
-        std::array<VertexIndex, 3> v{dt.triangles[3 * t], dt.triangles[3 * t + 1], dt.triangles[3 * t + 2]};
-        std::rotate(v.begin(), std::min_element(v.begin(), v.end()), v.end());
-        out.push_back(v);
-    }
-    std::sort(out.begin(), out.end());
-    return out;
-}
+using testtri::triangle_set;
 
 bool same_bits(const std::vector<Point2>& a, const std::vector<Point2>& b) {
     return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(Point2)) == 0);
