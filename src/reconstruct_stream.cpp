@@ -82,9 +82,15 @@ constexpr std::size_t kResettleDepth = 2;
 
 /// Frees what a slice's two slabs needed, keeping only its subdivided
 /// points for the assembly; the input contours go too (polygons hold copies
-/// and nothing downstream reads them).
+/// and nothing downstream reads them). The points are copied, not moved:
+/// moved, the array stays where it was allocated, among the slice's scratch,
+/// and these arrays live until the assembly, so every slice pinned a hole
+/// the allocator could not hand out again; a copy made now lands after the
+/// scratch is freed, at its exact size (syn1, 1 thread: peak 173 -> 148 MB,
+/// 2 threads 219 -> 207 MB; the peak heap in use was the same, heaptrack).
 void drop_slice(PreparedSlice& s, Slice& input, std::vector<Point2>& keep) {
-    keep = std::move(s.conforming.sub.points);
+    const std::vector<Point2>& points = s.conforming.sub.points;
+    keep.assign(points.begin(), points.end());
     s = PreparedSlice{};
     std::vector<Contour>().swap(input.contours);
 }
