@@ -254,10 +254,19 @@ Exp<16> lift2(const Exp<2>& x, const Exp<2>& y) { return add(mul(x, x), mul(y, y
 // limit. Otherwise the general path decides (rescaled, two-component
 // differences).
 
+/// Magnitude limits [lo, hi] = [2^-L, 2^L] of the exact-difference path
+/// for one degree (see above).
+struct DifferenceRange {
+    double lo, hi;
+};
+constexpr DifferenceRange kDifferences2{0x1p-450, 0x1p450};  // orient2d
+constexpr DifferenceRange kDifferences3{0x1p-300, 0x1p300};  // orient3d
+constexpr DifferenceRange kDifferences4{0x1p-200, 0x1p200};  // incircle
+
 /// out[i] = a[i] - b[i] for i < n, and whether every difference is exact and
-/// zero or of magnitude in [2^-max_exp, 2^max_exp].
-bool exact_differences(const double* a, const double* b, int n, int max_exp, double* out) {
-    const double hi = std::ldexp(1.0, max_exp), lo = std::ldexp(1.0, -max_exp);
+/// zero or of magnitude within range.
+bool exact_differences(const double* a, const double* b, int n, DifferenceRange range, double* out) {
+    const double hi = range.hi, lo = range.lo;
     for (int i = 0; i < n; ++i) {
         double x, y;
         two_diff(a[i], b[i], x, y);
@@ -267,9 +276,6 @@ bool exact_differences(const double* a, const double* b, int n, int max_exp, dou
     }
     return true;
 }
-
-/// Magnitude limits L of the exact-difference path per degree (see above).
-constexpr int kDifferenceExp2 = 450, kDifferenceExp3 = 300, kDifferenceExp4 = 200;
 
 /// x + y = a * b exactly (Dekker's product).
 inline void two_product(double a, double b, double& x, double& y) {
@@ -306,7 +312,7 @@ Sign orient2d_exact(Point2 a, Point2 b, Point2 c) {
     {
         const double p[4] = {a.x, a.y, b.x, b.y}, q[4] = {c.x, c.y, c.x, c.y};
         double d[4];
-        if (exact_differences(p, q, 4, kDifferenceExp2, d)) {
+        if (exact_differences(p, q, 4, kDifferences2, d)) {
             const Exp<4> det = product_difference(d[0], d[3], d[2], d[1]);
             return exp_sign(det.c, det.n);
         }
@@ -325,7 +331,7 @@ Sign incircle_exact(Point2 a, Point2 b, Point2 c, Point2 d) {
     {
         const double p[6] = {a.x, a.y, b.x, b.y, c.x, c.y}, q[6] = {d.x, d.y, d.x, d.y, d.x, d.y};
         double e[6];
-        if (exact_differences(p, q, 6, kDifferenceExp4, e)) {
+        if (exact_differences(p, q, 6, kDifferences4, e)) {
             const double ax = e[0], ay = e[1], bx = e[2], by = e[3], cx = e[4], cy = e[5];
             auto lift = [](double x, double y) { return product_difference(x, x, -y, y); };  // x^2 + y^2
             const Exp<32> ta = mul(lift(ax, ay), product_difference(bx, cy, cx, by));
@@ -356,7 +362,7 @@ Sign orient3d_exact(const Point3& a0, const Point3& b0, const Point3& c0, const 
         const double p[9] = {a0.x, a0.y, a0.z, b0.x, b0.y, b0.z, c0.x, c0.y, c0.z};
         const double q[9] = {d0.x, d0.y, d0.z, d0.x, d0.y, d0.z, d0.x, d0.y, d0.z};
         double e[9];
-        if (exact_differences(p, q, 9, kDifferenceExp3, e)) {
+        if (exact_differences(p, q, 9, kDifferences3, e)) {
             const double ax = e[0], ay = e[1], az = e[2], bx = e[3], by = e[4], bz = e[5];
             const double cx = e[6], cy = e[7], cz = e[8];
             const Exp<8> ta = scale(product_difference(bx, cy, cx, by), az);
