@@ -281,9 +281,11 @@ bool apart_in_projection(const PairTriangle& tt, const PairTriangle& uu) {
 }
 
 /// Whether T = (v, a, b) and U = (v, c, d) project, in a projection keeping
-/// both areas, to triangles whose sectors at v share no direction.
+/// both areas, to triangles whose sectors at v share no direction (no
+/// NaN among the corners: `nan` is either triangle's flag).
 bool fans_apart_in_projection(const Point3& v, const Point3& a, const Point3& b, const Point3& c,
-                              const Point3& d) {
+                              const Point3& d, bool nan) {
+    if (nan) return false;
     const int drop = good_projection(v, a, b);
     if (drop < 0) return false;
     if (orient2d(project(v, drop), project(c, drop), project(d, drop)) == Sign::Zero) return false;
@@ -293,7 +295,9 @@ bool fans_apart_in_projection(const Point3& v, const Point3& a, const Point3& b,
 /// Whether the triangle of shared edge t[i0] t[i1] and third corner p and
 /// U's third corner q project, with T's area kept, to opposite sides of the
 /// edge (then they cannot lie on one side of it in a common plane).
-bool edge_apart_in_projection(const PairTriangle& tt, int i0, int i1, const Point3& q) {
+bool edge_apart_in_projection(const PairTriangle& tt, const PairTriangle& uu, int i0, int i1,
+                              const Point3& q) {
+    if (tt.nan || uu.nan) return false;
     const Point3& a = tt.p[i0];
     const Point3& b = tt.p[i1];
     const Point3& p = tt.p[3 - i0 - i1];
@@ -303,6 +307,23 @@ bool edge_apart_in_projection(const PairTriangle& tt, int i0, int i1, const Poin
     const int sp = to_int(orient2d(a2, b2, project(p, drop)));
     const int sq = to_int(orient2d(a2, b2, project(q, drop)));
     return sp * sq < 0;
+}
+
+/// The signs sc, sd of corners c, d of one triangle against the plane of
+/// the other, `plane` = (v, a, b), the two sharing corner v; true when that
+/// settles the pair as disjoint beyond v: c and d strictly on one side, or,
+/// where a filtered sign is uncertain, the two fans apart in projection
+/// (before any exact sign is computed).
+bool fan_sides_apart(const PairTriangle& plane, const Point3& v, const Point3& a, const Point3& b,
+                     const Point3& c, const Point3& d, bool nan, int& sc, int& sd) {
+    sc = sd = 0;
+    const bool known_c = side_filter(plane, c, sc), known_d = side_filter(plane, d, sd);
+    if (!(known_c && known_d)) {
+        if (fans_apart_in_projection(v, a, b, c, d, nan)) return true;
+        if (!known_c) sc = plane_side_exact(plane, c);
+        if (!known_d) sd = plane_side_exact(plane, d);
+    }
+    return sc != 0 && sc == sd;
 }
 
 /// Corner i + 1 and i + 2 (mod 3).
@@ -316,15 +337,8 @@ constexpr int kNext[3] = {1, 2, 0}, kPrev[3] = {2, 0, 1};
     const Point3(&t)[3] = tt.p;
     const Point3(&u)[3] = uu.p;
     const int a = kNext[i], b = kPrev[i], c = kNext[j], d = kPrev[j];
-    int st_a = 0, st_b = 0;
-    const bool known_a = side_filter(uu, t[a], st_a), known_b = side_filter(uu, t[b], st_b);
-    if (known_a && known_b && st_a != 0 && st_a == st_b) return false;
-    if (!(known_a && known_b)) {
-        if (!tt.nan && !uu.nan && fans_apart_in_projection(u[j], u[c], u[d], t[a], t[b])) return false;
-        if (!known_a) st_a = plane_side_exact(uu, t[a]);
-        if (!known_b) st_b = plane_side_exact(uu, t[b]);
-    }
-    if (st_a != 0 && st_a == st_b) return false;
+    int st_a, st_b;
+    if (fan_sides_apart(uu, u[j], u[c], u[d], t[a], t[b], tt.nan || uu.nan, st_a, st_b)) return false;
     if (st_a == 0 && st_b == 0)  // T lies in U's plane: coplanar
         return coplanar_fans_meet(t[i], t[a], t[b], u[c], u[d], good_projection(t[0], t[1], t[2]));
     return segment_meets_triangle(t[a], t[b], u, st_a, st_b) || segment_meets_triangle(u[c], u[d], t, su_c, su_d);
@@ -347,17 +361,23 @@ constexpr int kNext[3] = {1, 2, 0}, kPrev[3] = {2, 0, 1};
     const Point3(&t)[3] = tt.p;
     const Point3(&u)[3] = uu.p;
     // Signs of U's corners against T's plane (su) and of T's against U's (st).
+    // Filtered signs first; the exact stage only for the uncertain ones, and
+    // only once the projection certificate has not settled the pair.
     int su[3], st[3];
-    bool known = true;
-    for (int j = 0; j < 3; ++j) known = side_filter(tt, u[j], su[j]) && known;
-    if (known && one_side(su)) return false;
-    for (int k = 0; k < 3; ++k) known = side_filter(uu, t[k], st[k]) && known;
-    if (known && one_side(st)) return false;
-    if (!known) {
+    bool ku[3], kt[3];
+    for (int j = 0; j < 3; ++j) ku[j] = side_filter(tt, u[j], su[j]);
+    const bool known_u = ku[0] && ku[1] && ku[2];
+    if (known_u && one_side(su)) return false;
+    for (int k = 0; k < 3; ++k) kt[k] = side_filter(uu, t[k], st[k]);
+    const bool known_t = kt[0] && kt[1] && kt[2];
+    if (known_t && one_side(st)) return false;
+    if (!(known_u && known_t)) {
         if (apart_in_projection(tt, uu)) return false;
-        for (int j = 0; j < 3; ++j) su[j] = side(tt, u[j]);
+        for (int j = 0; j < 3; ++j)
+            if (!ku[j]) su[j] = plane_side_exact(tt, u[j]);
         if (one_side(su)) return false;
-        for (int k = 0; k < 3; ++k) st[k] = side(uu, t[k]);
+        for (int k = 0; k < 3; ++k)
+            if (!kt[k]) st[k] = plane_side_exact(uu, t[k]);
         if (one_side(st)) return false;
     }
     if (st[0] == 0 && st[1] == 0 && st[2] == 0)
@@ -380,19 +400,10 @@ bool pair_intersect(const PairTriangle& tt, const PairTriangle& uu) {
     const unsigned rest = m & (m - 1);
     if (rest == 0) {  // one shared corner: the cheap exit first
         const int i = kRow[k0], j = kColumn[k0];
-        const Point3& c = uu.p[kNext[j]];
-        const Point3& d = uu.p[kPrev[j]];
-        int su_c = 0, su_d = 0;
-        const bool known_c = side_filter(tt, c, su_c), known_d = side_filter(tt, d, su_d);
-        if (known_c && known_d && su_c != 0 && su_c == su_d) return false;
-        if (!(known_c && known_d)) {
-            if (!tt.nan && !uu.nan &&
-                fans_apart_in_projection(tt.p[i], tt.p[kNext[i]], tt.p[kPrev[i]], c, d))
-                return false;
-            if (!known_c) su_c = plane_side_exact(tt, c);
-            if (!known_d) su_d = plane_side_exact(tt, d);
-        }
-        if (su_c != 0 && su_c == su_d) return false;
+        int su_c, su_d;
+        if (fan_sides_apart(tt, tt.p[i], tt.p[kNext[i]], tt.p[kPrev[i]], uu.p[kNext[j]], uu.p[kPrev[j]],
+                            tt.nan || uu.nan, su_c, su_d))
+            return false;
         return shared_corner_meet(tt, uu, i, j, su_c, su_d);
     }
     if ((rest & (rest - 1)) != 0) return true;  // the same triangle twice
@@ -401,7 +412,7 @@ bool pair_intersect(const PairTriangle& tt, const PairTriangle& uu) {
     const Point3& q = uu.p[3 - j0 - j1];
     int sq = 0;  // = +-orient(a, b, p, q)
     if (!side_filter(tt, q, sq)) {
-        if (!tt.nan && !uu.nan && edge_apart_in_projection(tt, kRow[k0], kRow[k1], q)) return false;
+        if (edge_apart_in_projection(tt, uu, kRow[k0], kRow[k1], q)) return false;
         sq = plane_side_exact(tt, q);
     }
     if (sq != 0) return false;
