@@ -322,4 +322,34 @@ TEST_CASE("selfx fast path: nearly coplanar neighbours, as a sliced mesh gives, 
     CHECK(uncertain > pairs / 4);  // the filter is often uncertain: the certificates are exercised
 }
 
+TEST_CASE("selfx fast path: a NaN corner beside nearly coplanar neighbours answers as the reference") {
+    // The projection certificates are skipped when a corner is a NaN (its
+    // projection proves nothing); the pair then goes to the exact signs as
+    // before. Shared edge, shared corner and no shared corner, each with the
+    // NaN in either triangle, next to a nearly coplanar partner (the filter
+    // uncertain, where the certificates would otherwise run).
+    const double nan = std::nan("");
+    const Point3 a{0.1, 0.2, 0.3}, b{1.3, 0.25, 0.3 + 1e-17}, c{0.7, 1.1, 0.3};
+    const Point3 q{0.75, -0.9, 0.3 + 3e-17}, far{2.5, 2.5, 0.3};
+    const Point3 bad{nan, 0.4, 0.3};
+    const Point3 cases[][6] = {
+        {a, b, c, b, a, q},      // shared edge, nearly coplanar
+        {a, b, c, b, a, bad},    // shared edge, NaN in U
+        {a, b, bad, b, a, q},    // shared edge, NaN in T
+        {a, b, c, a, q, far},    // shared corner
+        {a, b, c, a, bad, far},  // shared corner, NaN in U
+        {a, bad, c, a, q, far},  // shared corner, NaN in T
+        {a, b, c, q, far, {3.1, -0.2, 0.3}},    // apart
+        {a, b, c, q, far, bad},                  // apart, NaN in U
+    };
+    for (const auto& k : cases) {
+        TriangleMesh m;
+        for (const Point3& p : k) m.vertices.push_back(p);
+        m.triangles = {{0, 1, 2}, {3, 4, 5}};
+        const bool ref = detail::triangles_intersect_reference(m, 0, 1);
+        CHECK(triangles_intersect(m, 0, 1) == ref);
+        CHECK(triangles_intersect(m, 1, 0) == ref);
+    }
+}
+
 }  // TEST_SUITE
