@@ -18,16 +18,7 @@ namespace {
 
 /// n random triangles of edge about `size` in the unit cube (many cross).
 TriangleMesh soup(std::uint32_t n, double size, std::uint64_t seed) {
-    testrng::SplitMix64 rng(seed);
-    TriangleMesh m;
-    for (std::uint32_t t = 0; t < n; ++t) {
-        const Point3 c{rng.uniform(), rng.uniform(), rng.uniform()};
-        for (int k = 0; k < 3; ++k)
-            m.vertices.push_back({c.x + size * (rng.uniform() - 0.5), c.y + size * (rng.uniform() - 0.5),
-                                  c.z + size * (rng.uniform() - 0.5)});
-        m.triangles.push_back({3 * t, 3 * t + 1, 3 * t + 2});
-    }
-    return m;
+    return selfxtest::random_soup(n, size, seed);
 }
 
 /// A closed octahedron-like sphere: latitude/longitude grid with poles.

@@ -17,31 +17,15 @@
 #include "oracle/brep_intersect_reference.hpp"
 #include "cmbg/brep.hpp"
 #include "test_rng.hpp"
+#include "test_selfx_util.hpp"
 
 using namespace cmbg;
 
 namespace {
 
-/// n random triangles of edge about `size` in the box [0, 4] x [0, 1] x [0, 1]
-/// (long in x, so x is banded), with every 97th triangle degenerate (a
-/// repeated corner position), every 89th out of range, every 83rd with a
-/// repeated index.
+/// The soup of the tests below: long in x (so x is banded), with defects.
 TriangleMesh soup(std::uint32_t n, double size, std::uint64_t seed) {
-    testrng::SplitMix64 rng(seed);
-    TriangleMesh m;
-    for (std::uint32_t t = 0; t < n; ++t) {
-        const Point3 c{4 * rng.uniform(), rng.uniform(), rng.uniform()};
-        const std::uint32_t v = static_cast<std::uint32_t>(m.vertices.size());
-        for (int k = 0; k < 3; ++k)
-            m.vertices.push_back({c.x + size * (rng.uniform() - 0.5), c.y + size * (rng.uniform() - 0.5),
-                                  c.z + size * (rng.uniform() - 0.5)});
-        if (t % 97 == 0) m.vertices.back() = m.vertices[v];
-        std::array<std::uint32_t, 3> tri{v, v + 1, v + 2};
-        if (t % 89 == 0) tri[1] = 4 * n;
-        if (t % 83 == 0) tri[2] = tri[0];
-        m.triangles.push_back(tri);
-    }
-    return m;
+    return selfxtest::random_soup(n, size, seed, 4.0, true);
 }
 
 /// The plan at `threads` equals `want`, field by field.
